@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.13)
+
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+deal_ii_initialize_cached_variables()
+
+project(dualcontact LANGUAGES CXX)
+
+# The solver relies on these deal.II features; fail at configure time, not at
+# link time or, worse, at run time.
+foreach(_feature MPI TRILINOS METIS P4EST MUPARSER)
+  if(NOT DEAL_II_WITH_${_feature})
+    message(FATAL_ERROR "deal.II was configured without ${_feature}; dualcontact needs it.")
+  endif()
+endforeach()
+
+find_path(FFTW3_INCLUDE_DIR fftw3.h)
+find_library(FFTW3_LIBRARY fftw3)
+if(NOT FFTW3_INCLUDE_DIR OR NOT FFTW3_LIBRARY)
+  message(FATAL_ERROR "FFTW3 not found (Debian package libfftw3-dev).")
+endif()
+
+set(DUALCONTACT_SOURCES
+  source/command_line.cc
+  source/contact_condition.cc
+  source/halfspace_kernels.cc
+  source/contact_problem.cc
+  source/halfspace_operator.cc
+  source/hertz.cc
+  source/influence_operator.cc
+  source/input_error.cc
+  source/load_control.cc
+  source/output_files.cc
+  source/parameters.cc
+  source/projected_iteration.cc
+  source/run_scene.cc
+  source/stamp.cc
+  source/surface_grid.cc
+)
+
+add_library(dualcontact_lib ${DUALCONTACT_SOURCES})
+target_include_directories(dualcontact_lib PUBLIC include ${FFTW3_INCLUDE_DIR})
+target_link_libraries(dualcontact_lib ${FFTW3_LIBRARY})
+deal_ii_setup_target(dualcontact_lib)
+
+add_executable(dualcontact app/main.cc)
+target_link_libraries(dualcontact dualcontact_lib)
+deal_ii_setup_target(dualcontact)
+
+enable_testing()
+add_subdirectory(tests)

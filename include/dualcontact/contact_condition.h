@@ -1,0 +1,41 @@
+#pragma once
+
+/**
+ * @file
+ * @brief The non-penetration condition at each surface point, in the one
+ * form both conditions of (4.1) share: c . u <= g, the contact traction on the
+ * body being t = p c with p <= 0 (compressive, the paper's sign).
+ *
+ * - normal gap: c = -e3 (the body's outward normal), g = delta_N = f - delta:
+ *   c . u = u_N, the outward normal displacement.
+ * - linearized: Psi + u . grad Psi >= 0, divided by |grad Psi|:
+ *   c = -grad Psi / |grad Psi| (minus the stamp normal), g = Psi / |grad Psi|.
+ */
+
+#include <dualcontact/stamp.h>
+
+#include <deal.II/lac/vector.h>
+
+#include <vector>
+
+namespace dualcontact
+{
+  using dealii::Vector;
+
+  /** @brief c and g at a set of surface points. */
+  struct ContactConstraint
+  {
+    std::vector<Tensor<1, 3>> direction; ///< c
+    Vector<double>            gap; ///< g [L]
+    /** True when every c is -e3, so only normal components are needed. */
+    bool normal_only = true;
+  };
+
+  /**
+   * @brief The constraint at the surface points @p points (on x3 = 0) for the
+   * stamp at approach @p depth; @p condition is "normal gap" or "linearized".
+   */
+  ContactConstraint make_contact_constraint(const std::vector<Point<2>> &points,
+                                            const Stamp &stamp, double depth,
+                                            const std::string &condition);
+} // namespace dualcontact

@@ -1,0 +1,38 @@
+#pragma once
+
+/**
+ * @file
+ * @brief Closed-form answers the solver is checked against (shared/REFERENCE.md
+ * sections 3 and 4): a rigid paraboloid (Hertz) and a rigid flat circular
+ * punch pressed into an elastic half-space. Forces and pressures are positive
+ * magnitudes.
+ */
+
+namespace dualcontact
+{
+  namespace ClosedForms
+  {
+    /** @brief E* = E / (1 - nu^2) = 2 G / (1 - nu) for a rigid stamp. */
+    double contact_modulus(double shear_modulus, double poisson_ratio);
+
+    /** @brief Hertz: rigid paraboloid of radius R at approach delta. */
+    struct Hertz
+    {
+      double contact_radius; ///< a = sqrt(R delta)
+      double total_force; ///< P = 4/3 E* sqrt(R) delta^{3/2}
+      double max_pressure; ///< p0 = 2 E* a / (pi R)
+      double depth; ///< delta
+
+      /** @brief p(r) = p0 sqrt(1 - r^2/a^2) inside the contact, 0 outside. */
+      double pressure(double r) const;
+      /** @brief Surface displacement into the body u_z(r). */
+      double displacement(double r, double contact_modulus) const;
+    };
+
+    Hertz hertz_from_depth(double radius, double depth, double contact_modulus);
+    Hertz hertz_from_force(double radius, double force, double contact_modulus);
+
+    /** @brief Flat punch: F = 2 a E* delta. */
+    double flat_punch_force(double radius, double depth, double contact_modulus);
+  } // namespace ClosedForms
+} // namespace dualcontact

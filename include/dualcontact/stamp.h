@@ -1,0 +1,50 @@
+#pragma once
+
+/**
+ * @file
+ * @brief The rigid stamp's geometry. Its lowest point sits on the axis
+ * x = y = 0; at approach delta the stamp surface is x3 = delta - f(x, y),
+ * f >= 0 its height above that point (x3 into the body, doc/conventions.md).
+ */
+
+#include <dualcontact/parameters.h>
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <memory>
+
+namespace dualcontact
+{
+  using dealii::Point;
+  using dealii::Tensor;
+
+  /** @brief A rigid stamp shape. */
+  class Stamp
+  {
+  public:
+    virtual ~Stamp() = default;
+
+    /** @brief f(x, y) >= 0; a large finite value where the stamp cannot reach. */
+    virtual double height(const Point<2> &p) const = 0;
+
+    /** @brief grad f. */
+    virtual Tensor<1, 2> height_gradient(const Point<2> &p) const = 0;
+
+    /**
+     * @brief A function Psi of space, >= 0 outside the stamp at approach
+     * @p depth and 0 on its surface, with its gradient, both at the surface
+     * point (p, 0): used by the linearized condition Psi + u . grad Psi >= 0.
+     * The default is Psi = x3 - delta + f(x, y); the sphere overrides it with
+     * the exact distance to its surface.
+     */
+    virtual double       level_set(const Point<2> &p, double depth) const;
+    virtual Tensor<1, 3> level_set_gradient(const Point<2> &p, double depth) const;
+
+    /** @brief Radius R for sphere and paraboloid (used for the Hertz values), else 0. */
+    virtual double hertz_radius() const { return 0.; }
+  };
+
+  /** @brief The stamp the scene describes. */
+  std::unique_ptr<Stamp> make_stamp(const StampParameters &parameters);
+} // namespace dualcontact

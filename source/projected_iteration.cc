@@ -1,0 +1,111 @@
+#include <dualcontact/projected_iteration.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace dualcontact
+{
+  namespace
+  {
+    IterationRecord measure(const unsigned int N, const SurfaceState &state,
+                            const Vector<double> *previous_pressure)
+    {
+      IterationRecord rec{N, state.pressure.l1_norm(), 0., 0., 0};
+      for (unsigned int k = 0; k < state.contact.size(); ++k)
+        rec.points_in_contact += (state.contact[k] > 0.5);
+      if (previous_pressure)
+        for (unsigned int k = 0; k < state.pressure.size(); ++k)
+          {
+            const double d = std::abs(state.pressure[k] - (*previous_pressure)[k]);
+            // NaN must not hide behind std::max.
+            rec.max_change = (std::isnan(d) || d > rec.max_change) ? d : rec.max_change;
+            rec.sum_change += d;
+          }
+      return rec;
+    }
+  } // namespace
+
+  IterationResult run_projected_iteration(ContactProblem &problem, Vector<double> &x,
+                                          const IterationSettings &settings,
+                                          const IterationObserver &observe,
+                                          const unsigned int first_iteration)
+  {
+    IterationResult result;
+    Vector<double>  r(x.size());
+    problem.evaluate(x, r);
+    Vector<double>  previous_pressure = problem.state().pressure;
+    IterationRecord previous          = measure(first_iteration, problem.state(), nullptr);
+    observe(previous, problem.state());
+
+    double first_change = 0;
+    for (unsigned int n = 1; n <= settings.max_iterations; ++n)
+      {
+        const Vector<double> &bound = problem.bound();
+        for (unsigned int k = 0; k < x.size(); ++k)
+          x[k] = std::min(x[k] - settings.step * r[k], bound[k]);
+
+        problem.evaluate(x, r);
+        const IterationRecord rec =
+          measure(first_iteration + n, problem.state(), &previous_pressure);
+        observe(rec, problem.state());
+        result.iterations = n;
+
+        double measure_of_rule = rec.max_change;
+        if (settings.stopping_rule == "global change")
+          measure_of_rule = rec.sum_change;
+        else if (settings.stopping_rule == "global norm change")
+          measure_of_rule = std::abs(rec.pressure_norm - previous.pressure_norm);
+        result.last_change = measure_of_rule;
+
+        if (!std::isfinite(rec.max_change) || !std::isfinite(rec.pressure_norm))
+          {
+            result.diverged    = true;
+            result.stop_reason = "diverged: the pressure is not a finite number";
+            return result;
+          }
+        if (n == 1)
+          first_change = rec.max_change;
+        else if (first_change > 0 &&
+                 rec.max_change > settings.divergence_factor * first_change)
+          {
+            result.diverged    = true;
+            result.stop_reason = "diverged: the pressure change grew beyond the "
+                                 "divergence factor times its first value";
+            return result;
+          }
+        if (measure_of_rule < settings.tolerance)
+          {
+            result.converged   = true;
+            result.stop_reason = settings.stopping_rule;
+            return result;
+          }
+        previous_pressure = problem.state().pressure;
+        previous          = rec;
+      }
+    result.stop_reason = "iteration cap";
+    return result;
+  }
+
+  double stable_step_limit(ContactProblem &problem, const unsigned int n_steps)
+  {
+    const unsigned int n = problem.bound().size();
+    Vector<double>     v(n), w(n);
+    // A start vector with components along every eigenvector of a
+    // grid-symmetric operator: not symmetric itself.
+    for (unsigned int k = 0; k < n; ++k)
+      v[k] = 1. + 0.37 * std::sin(1. + 7.3 * k);
+    v /= v.l2_norm();
+    double lambda = 0;
+    for (unsigned int s = 0; s < n_steps; ++s)
+      {
+        problem.apply_linear(v, w);
+        lambda = v * w;
+        const double norm = w.l2_norm();
+        if (!(norm > 0))
+          break;
+        v = w;
+        v /= norm;
+      }
+    return 2. / (1.02 * lambda);
+  }
+} // namespace dualcontact

@@ -1,0 +1,145 @@
+#include <dualcontact/stamp.h>
+
+#include <deal.II/base/function_parser.h>
+
+#include <cmath>
+
+namespace dualcontact
+{
+  double Stamp::level_set(const Point<2> &p, const double depth) const
+  {
+    return -depth + height(p);
+  }
+
+  Tensor<1, 3> Stamp::level_set_gradient(const Point<2> &p, double) const
+  {
+    const Tensor<1, 2> g = height_gradient(p);
+    Tensor<1, 3>       n;
+    n[0] = g[0];
+    n[1] = g[1];
+    n[2] = 1.;
+    return n;
+  }
+
+  namespace
+  {
+    /** A ball of radius R; beyond r = R its underside is out of reach. */
+    class Sphere : public Stamp
+    {
+    public:
+      explicit Sphere(const double radius) : R(radius) {}
+
+      double height(const Point<2> &p) const override
+      {
+        const double r = p.norm();
+        return r < R ? R - std::sqrt(R * R - r * r) : R + (r - R);
+      }
+
+      Tensor<1, 2> height_gradient(const Point<2> &p) const override
+      {
+        const double r = p.norm();
+        if (r >= R)
+          return (r > 0 ? p / r : Point<2>());
+        return p / std::sqrt(R * R - r * r);
+      }
+
+      // Exact distance to the sphere centred at (0, 0, depth - R).
+      double level_set(const Point<2> &p, const double depth) const override
+      {
+        const double dz = R - depth;
+        return std::sqrt(p.norm_square() + dz * dz) - R;
+      }
+
+      Tensor<1, 3> level_set_gradient(const Point<2> &p, const double depth) const override
+      {
+        Tensor<1, 3> n;
+        n[0]             = p[0];
+        n[1]             = p[1];
+        n[2]             = R - depth;
+        return n / n.norm();
+      }
+
+      double hertz_radius() const override { return R; }
+
+    private:
+      const double R;
+    };
+
+    class Paraboloid : public Stamp
+    {
+    public:
+      explicit Paraboloid(const double radius) : R(radius) {}
+      double height(const Point<2> &p) const override
+      {
+        return p.norm_square() / (2 * R);
+      }
+      Tensor<1, 2> height_gradient(const Point<2> &p) const override
+      {
+        return p / R;
+      }
+      double hertz_radius() const override { return R; }
+
+    private:
+      const double R;
+    };
+
+    /** Flat end of radius a; outside it the stamp rises out of reach. */
+    class FlatPunch : public Stamp
+    {
+    public:
+      explicit FlatPunch(const double radius) : a(radius) {}
+      double height(const Point<2> &p) const override
+      {
+        return p.norm() <= a ? 0. : 1e3 * a;
+      }
+      Tensor<1, 2> height_gradient(const Point<2> &) const override
+      {
+        return Tensor<1, 2>();
+      }
+
+    private:
+      const double a;
+    };
+
+    class ExpressionStamp : public Stamp
+    {
+    public:
+      ExpressionStamp(const std::string &expression, const double radius)
+        : f(1)
+        , scale(radius)
+      {
+        f.initialize("x,y", expression, {{"R", radius}});
+      }
+      double height(const Point<2> &p) const override { return f.value(p); }
+      Tensor<1, 2> height_gradient(const Point<2> &p) const override
+      {
+        // Central differences, step relative to the stamp's length scale.
+        const double step = 1e-6 * scale;
+        Tensor<1, 2> g;
+        for (unsigned int d = 0; d < 2; ++d)
+          {
+            Point<2> plus = p, minus = p;
+            plus[d] += step;
+            minus[d] -= step;
+            g[d] = (f.value(plus) - f.value(minus)) / (2 * step);
+          }
+        return g;
+      }
+
+    private:
+      dealii::FunctionParser<2> f;
+      const double              scale;
+    };
+  } // namespace
+
+  std::unique_ptr<Stamp> make_stamp(const StampParameters &parameters)
+  {
+    if (parameters.shape == "sphere")
+      return std::make_unique<Sphere>(parameters.radius);
+    if (parameters.shape == "paraboloid")
+      return std::make_unique<Paraboloid>(parameters.radius);
+    if (parameters.shape == "flat punch")
+      return std::make_unique<FlatPunch>(parameters.radius);
+    return std::make_unique<ExpressionStamp>(parameters.profile, parameters.radius);
+  }
+} // namespace dualcontact
