@@ -3,6 +3,7 @@
 
 #include <fstream>
 #include <set>
+#include <sstream>
 
 namespace dualcontact
 {
@@ -100,6 +101,37 @@ namespace dualcontact
       parts.pop_back();
       return {parts, entry};
     }
+
+    /** Every declared entry as "Subsection/Entry", read off the prm listing. */
+    std::set<std::string> declared_entry_paths(const ParameterHandler &prm)
+    {
+      std::stringstream listing;
+      prm.print_parameters(listing, ParameterHandler::ShortPRM);
+      std::set<std::string>    paths;
+      std::vector<std::string> current;
+      std::string              line;
+      while (std::getline(listing, line))
+        {
+          const auto b = line.find_first_not_of(" \t");
+          if (b == std::string::npos)
+            continue;
+          line = line.substr(b);
+          if (line.rfind("subsection ", 0) == 0)
+            current.push_back(line.substr(11));
+          else if (line.rfind("end", 0) == 0 && !current.empty())
+            current.pop_back();
+          else if (line.rfind("set ", 0) == 0)
+            {
+              std::string name = line.substr(4, line.find('=') - 4);
+              name             = name.substr(0, name.find_last_not_of(" ") + 1);
+              std::string path;
+              for (const auto &s : current)
+                path += s + "/";
+              paths.insert(path + name);
+            }
+        }
+      return paths;
+    }
   } // namespace
 
   void read_scene(const CommandLine &cl, ParameterHandler &prm,
@@ -122,47 +154,29 @@ namespace dualcontact
         throw InputError(describe_parse_error(cl.scene_file, e));
       }
 
-    std::set<std::string> overridden;
+    const std::set<std::string> known = declared_entry_paths(prm);
+    std::set<std::string>       overridden;
     for (const auto &[path, value] : cl.overrides)
       {
+        const std::string where = "--set '" + path + "=" + value + "'";
+        if (!known.count(path))
+          throw InputError(where + ": entry '" + path +
+                           "' is unknown (see --print-parameters)");
         const auto [sections, entry] = split_path(path);
-        unsigned int entered         = 0;
+        for (const auto &s : sections)
+          prm.enter_subsection(s);
         try
           {
-            for (const auto &s : sections)
-              {
-                prm.enter_subsection(s);
-                ++entered;
-              }
-            // get() throws for an undeclared entry, set() for a bad value.
-            prm.get(entry);
             prm.set(entry, value);
           }
         catch (const std::exception &)
           {
-            for (; entered > 0; --entered)
+            for (std::size_t i = 0; i < sections.size(); ++i)
               prm.leave_subsection();
-            // Distinguish an unknown entry from a value its pattern rejects.
-            bool known = true;
-            try
-              {
-                for (const auto &s : sections)
-                  prm.enter_subsection(s), ++entered;
-                prm.get(entry);
-              }
-            catch (const std::exception &)
-              {
-                known = false;
-              }
-            for (; entered > 0; --entered)
-              prm.leave_subsection();
-            if (!known)
-              throw InputError("--set '" + path + "=" + value + "': entry '" + path +
-                               "' is unknown (see --print-parameters)");
-            throw InputError("--set '" + path + "=" + value + "': entry '" + path +
-                             "': value '" + value + "' is not allowed (see --print-parameters)");
+            throw InputError(where + ": entry '" + path + "': value '" + value +
+                             "' is not allowed (see --print-parameters)");
           }
-        for (; entered > 0; --entered)
+        for (std::size_t i = 0; i < sections.size(); ++i)
           prm.leave_subsection();
         overridden.insert(path);
       }

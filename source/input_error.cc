@@ -1,7 +1,10 @@
 #include <dualcontact/input_error.h>
 
+#include <deal.II/base/exceptions.h>
+
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <vector>
 
 namespace dualcontact
@@ -34,6 +37,26 @@ namespace dualcontact
       return out;
     }
   } // namespace
+
+  std::string subsection_path_at(const std::string &file, const unsigned int line)
+  {
+    std::ifstream            in(file);
+    std::vector<std::string> current;
+    std::string              text;
+    for (unsigned int n = 1; n < line && std::getline(in, text); ++n)
+      {
+        const auto hash = text.find('#');
+        text = collapse_spaces(trim(hash == std::string::npos ? text : text.substr(0, hash)));
+        if (text.rfind("subsection ", 0) == 0)
+          current.push_back(trim(text.substr(11)));
+        else if (text == "end" && !current.empty())
+          current.pop_back();
+      }
+    std::string path;
+    for (const auto &s : current)
+      path += (path.empty() ? "" : "/") + s;
+    return path;
+  }
 
   std::string locate_entry(const std::string &file,
                            const std::string &entry_path)
@@ -80,45 +103,49 @@ namespace dualcontact
   std::string describe_parse_error(const std::string &file,
                                    const std::exception &error)
   {
-    // deal.II 9.4 messages carry "Line <N> of file <F>" and the entry; pull
-    // those out so that the user gets one line instead of a stack trace.
-    const std::string what = error.what();
-    std::smatch       m;
-    std::string       where = file;
-    if (std::regex_search(what, m, std::regex(R"(Line <(\d+)> of file <([^>]*)>)")))
-      where = m[2].str() + ":" + m[1].str();
-    else if (std::regex_search(what, m, std::regex(R"(line <(\d+)>)")))
-      where = file + ":" + m[1].str();
-
-    std::string problem;
-    if (std::regex_search(what, m, std::regex(R"(entry value\s*<([^>]*)>\s*for the entry named\s*<([^>]*)>\s*does not match the given pattern\s*<([^>]*)>)")))
-      problem = "entry '" + m[2].str() + "': value '" + m[1].str() +
-                "' is not allowed; expected " + m[3].str();
-    else if (std::regex_search(what, m, std::regex(R"(entry <([^>]*)>[^\n]*(not declared|undeclared))")) ||
-             std::regex_search(what, m, std::regex(R"(entry with name <([^>]*)> was not declared)")))
-      problem = "entry '" + m[1].str() + "' is unknown (see --print-parameters)";
-    else if (std::regex_search(what, m, std::regex(R"(subsection <([^>]*)>)")))
-      problem = "subsection '" + m[1].str() + "' is unknown (see --print-parameters)";
-    else
+    // deal.II's what() carries a stack trace; print_info() is the message
+    // alone: "Line <N> of file <F>: ...". Reduce it to one line.
+    std::string message = error.what();
+    if (const auto *base = dynamic_cast<const dealii::ExceptionBase *>(&error))
       {
-        // Fall back to the last non-empty line of deal.II's message.
-        std::string last;
-        std::size_t start = 0;
-        while (start < what.size())
-          {
-            auto end = what.find('\n', start);
-            if (end == std::string::npos)
-              end = what.size();
-            const std::string l = trim(what.substr(start, end - start));
-            if (!l.empty() && l.find("----") == std::string::npos &&
-                l.rfind("Additional information", 0) != 0 &&
-                l.rfind("An error occurred", 0) != 0 &&
-                l.rfind("The violated", 0) != 0 && l.rfind("Exc", 0) != 0)
-              last = l;
-            start = end + 1;
-          }
-        problem = last.empty() ? what : last;
+        std::ostringstream info;
+        base->print_info(info);
+        message = info.str();
       }
-    return where + ": " + problem;
+    std::smatch  m;
+    std::string  where = file;
+    unsigned int line  = 0;
+    if (std::regex_search(message, m, std::regex(R"(Line <(\d+)> of file <([^>:]*)>?:?)")))
+      {
+        line    = std::stoi(m[1].str());
+        where   = m[2].str() + ":" + m[1].str();
+        message = m.suffix();
+      }
+    const std::string section = line > 0 ? subsection_path_at(file, line) : "";
+    auto full = [&](const std::string &entry) {
+      return section.empty() ? entry : section + "/" + entry;
+    };
+    // Collapse the indented multi-line layout into one line.
+    std::string flat;
+    {
+      std::istringstream lines(message);
+      std::string        line;
+      while (std::getline(lines, line))
+        {
+          line = trim(line);
+          if (!line.empty())
+            flat += (flat.empty() ? "" : " ") + line;
+        }
+    }
+    if (std::regex_search(flat, m, std::regex(R"(The entry value (.*) for the entry named (.*) does not match the given pattern: (.*))")))
+      return where + ": entry '" + full(trim(m[2].str())) + "': value '" + trim(m[1].str()) +
+             "' is not allowed; expected " + trim(m[3].str());
+    if (std::regex_search(flat, m, std::regex(R"(no such subsection to be entered: (.*))")))
+      return where + ": subsection '" + trim(m[1].str()) +
+             "' is unknown (see --print-parameters)";
+    if (std::regex_search(flat, m, std::regex(R"(No entry with name <([^>]*)> was declared)")))
+      return where + ": entry '" + full(m[1].str()) +
+             "' is unknown (see --print-parameters)";
+    return where + ": " + flat;
   }
 } // namespace dualcontact

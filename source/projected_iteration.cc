@@ -37,7 +37,9 @@ namespace dualcontact
     IterationRecord previous          = measure(first_iteration, problem.state(), nullptr);
     observe(previous, problem.state());
 
-    double first_change = 0;
+    double             first_change         = 0;
+    unsigned int       unchanged_or_growing = 0;
+    const unsigned int oscillation_window   = 25;
     for (unsigned int n = 1; n <= settings.max_iterations; ++n)
       {
         const Vector<double> &bound = problem.bound();
@@ -71,6 +73,19 @@ namespace dualcontact
             result.diverged    = true;
             result.stop_reason = "diverged: the pressure change grew beyond the "
                                  "divergence factor times its first value";
+            return result;
+          }
+        // Too large a step need not blow up: the projection can trap the
+        // iterate in a cycle (p = 0 <-> p large) whose change never falls.
+        // A converging iteration falls below its first change at once.
+        unchanged_or_growing = (n > 1 && rec.max_change >= first_change && first_change > 0) ?
+                                 unchanged_or_growing + 1 : 0;
+        if (unchanged_or_growing >= oscillation_window)
+          {
+            result.diverged    = true;
+            result.stop_reason = "diverged: the pressure change stayed at or above "
+                                 "its first value for " +
+                                 std::to_string(oscillation_window) + " iterations";
             return result;
           }
         if (measure_of_rule < settings.tolerance)

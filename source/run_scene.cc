@@ -69,7 +69,7 @@ namespace dualcontact
         }
       if (m.contact_area == 0)
         m.max_penetration = 0;
-      m.centre_pressure = -grid.sample(state.pressure, 0., 0.);
+      m.centre_pressure = 0. - grid.sample(state.pressure, 0., 0.);
       return m;
     }
 
@@ -151,7 +151,7 @@ namespace dualcontact
         {
           const double xi = grid.centre(grid.index(i, 0))[0];
           x.push_back(xi);
-          p.push_back(-grid.sample(state.pressure, xi, 0.));
+          p.push_back(0. - grid.sample(state.pressure, xi, 0.));
           ux.push_back(grid.sample(u[0], xi, 0.));
           uy.push_back(grid.sample(u[1], xi, 0.));
           uz.push_back(grid.sample(u[2], xi, 0.));
@@ -168,7 +168,7 @@ namespace dualcontact
     auto observe = [&](const IterationRecord &rec, const SurfaceState &state) {
       if (!root)
         return;
-      history->write(rec, load_step, depth, -grid.sample(state.pressure, 0., 0.));
+      history->write(rec, load_step, depth, 0. - grid.sample(state.pressure, 0., 0.));
       const auto &wanted = scene.output.profile_iterations;
       if (std::find(wanted.begin(), wanted.end(), rec.iteration) != wanted.end())
         {
@@ -268,7 +268,11 @@ namespace dualcontact
     ClosedForms::Hertz hertz{};
     if (R > 0)
       {
-        hertz = ClosedForms::hertz_from_depth(R, depth, E_star);
+        // Prescribed force: compare with Hertz at that force, not at the depth found.
+        hertz = scene.loading.mode == "force" ?
+                  ClosedForms::hertz_from_force(R, scene.loading.force, E_star) :
+                  ClosedForms::hertz_from_depth(R, depth, E_star);
+        summary.add("hertz_depth", hertz.depth);
         summary.add("hertz_contact_radius", hertz.contact_radius);
         summary.add("hertz_total_force", hertz.total_force);
         summary.add("hertz_max_pressure", hertz.max_pressure);
@@ -304,7 +308,8 @@ namespace dualcontact
           {
             const auto     u = body.displacement(state.pressure);
             Vector<double> magnitude = state.pressure;
-            magnitude *= -1.;
+            for (auto &v : magnitude)
+              v = 0. - v;
             write_surface_vtu(dir + "/surface.vtu", grid,
                               {{"pressure", &magnitude}, {"u_x", &u[0]}, {"u_y", &u[1]},
                                {"u_z", &u[2]}, {"gap", &constraint.gap},

@@ -41,6 +41,9 @@ namespace dualcontact
   std::string locate_entry(const std::string &file,
                            const std::string &entry_path);
 
+  /** @brief The subsections open just before line @p line of @p file, as "A/B". */
+  std::string subsection_path_at(const std::string &file, unsigned int line);
+
   /**
    * @brief Turn the exception deal.II throws from ParameterHandler::parse_input
    * into one line "file:line: entry 'X': problem".
