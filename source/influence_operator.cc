@@ -94,9 +94,9 @@ namespace dualcontact
     // Plans are made once, for these arrays; FFTW_ESTIMATE keeps the result
     // independent of timing measurements (reproducible to the last bit).
     fft->forward  = fftw_plan_dft_r2c_2d(n, n, fft->real_work, fft->sum_spectrum,
-                                        FFTW_ESTIMATE);
+                                        FFTW_MEASURE);
     fft->backward = fftw_plan_dft_c2r_2d(n, n, fft->sum_spectrum, fft->real_work,
-                                         FFTW_ESTIMATE);
+                                         FFTW_MEASURE);
 
     // Kernel of block (a, b) at offset (di, dj), stored at the circular
     // position (di mod n, dj mod n). Row-major: index (row = dj, col = di).

@@ -47,7 +47,8 @@ namespace dualcontact
                       "How [B] is applied: dense stores the full matrix "
                       "(test reference, small M only); fft uses its Toeplitz "
                       "structure with zero-padded FFTs; automatic picks dense "
-                      "for M <= 16 and fft otherwise.");
+                      "for M <= 8 and fft otherwise (faster from M = 16 on, "
+                      "doc/benchmark_halfspace.md).");
     prm.leave_subsection();
     prm.leave_subsection();
   }

@@ -123,7 +123,7 @@ namespace dualcontact
 
     const bool use_fft = scene.body.influence_application == "fft" ||
                          (scene.body.influence_application == "automatic" &&
-                          grid.cells_per_side() > 16);
+                          grid.cells_per_side() > 8);
     const std::string &condition = scene.contact.condition;
     double             depth     = scene.loading.depth;
     ContactConstraint  constraint = make_contact_constraint(points, *stamp, depth, condition);

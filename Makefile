@@ -1,0 +1,31 @@
+# The README's two commands:
+#   make        install what is missing, build, run the default scene
+#   make test   build (if needed) and run the whole test suite
+BUILD ?= build
+JOBS  ?= 2
+
+.PHONY: all setup build run test benchmark figures clean
+
+all: run
+
+setup:
+	@./tools/install_dependencies.sh
+
+build: setup
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	./$(BUILD)/dualcontact --output output/ball_halfspace prm/ball_halfspace.prm
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+benchmark: build
+	/usr/bin/python3 tools/benchmark_halfspace.py $(BUILD)
+
+figures: build
+	./tools/make_figures.sh $(BUILD)
+
+clean:
+	rm -rf $(BUILD) output

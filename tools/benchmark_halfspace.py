@@ -1,0 +1,77 @@
+#!/usr/bin/python3
+"""Speed/accuracy of the half-space engine: a rigid paraboloid (R = 1,
+delta = 0.1627, mu = 1, nu = 0.3) on grids M = 16 ... 512 of side 1, primal
+iteration, normal-gap condition, local stopping rule eps = 1e-6.
+
+  benchmark_halfspace.py [BUILD_DIR] [--max-m 512]
+
+Prints a table and writes it to doc/benchmark_halfspace.md. Each M is its own
+process, so the peak memory column is that run's alone.
+"""
+import argparse
+import json
+import os
+import platform
+import subprocess
+import tempfile
+
+TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def run(build, m, application):
+    out = tempfile.mkdtemp()
+    cmd = [os.path.join(build, "dualcontact"), "--output", out,
+           "--set", "Stamp/Shape=paraboloid",
+           "--set", f"Body/Half-space/Grid cells per side={m}",
+           "--set", f"Body/Half-space/Influence matrix application={application}",
+           "--set", "Output/Write VTU=false",
+           "--set", "Output/Profile iterations=1",
+           os.path.join(TOP, "prm", "ball_halfspace.prm")]
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    with open(os.path.join(out, "summary.json")) as f:
+        return json.load(f)
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("build", nargs="?", default=os.path.join(TOP, "build"))
+    parser.add_argument("--max-m", type=int, default=512)
+    args = parser.parse_args()
+
+    header = ("| M | [B] | iterations | wall s | ms per [B] | peak MB | [B] MB "
+              "| force err | p_max err | radius err |")
+    rule = "|" + "---|" * 10
+    rows = []
+    m = 16
+    while m <= args.max_m:
+        for application in (["dense", "fft"] if m <= 32 else ["fft"]):
+            s = run(args.build, m, application)
+            rows.append(
+                f"| {m} | {application} | {s['iterations']} | {s['wall_seconds']:.2f} "
+                f"| {1e3 * s['seconds_per_application']:.3f} | {s['peak_memory_mb']:.0f} "
+                f"| {s['operator_memory_mb']:.1f} | {s['error_total_force']:+.2e} "
+                f"| {s['error_max_pressure']:+.2e} | {s['error_contact_radius']:+.2e} |")
+            print(rows[-1], flush=True)
+        m *= 2
+
+    text = "\n".join([
+        "# Half-space engine: speed and accuracy",
+        "",
+        "Made by `tools/benchmark_halfspace.py` (README, Benchmarks) on "
+        f"{platform.node() or 'this machine'}, {os.cpu_count()} cores, one process "
+        "per row. A rigid paraboloid (R = 1) pressed delta = 0.1627 into a "
+        "half-space (mu = 1, nu = 0.3), grid of side 1 with M x M cells, primal "
+        "iteration (1.3) with rho = 0.9 of the stable limit, local stopping rule "
+        "eps = 1e-6. Errors are relative to Hertz; the contact radius is "
+        "sqrt(area in contact / pi). 'ms per [B]' is one application of the "
+        "influence matrix (normal block), 'peak MB' the process's high-water "
+        "mark (VmHWM), '[B] MB' what the operator itself holds.",
+        "",
+        header, rule, *rows, ""])
+    with open(os.path.join(TOP, "doc", "benchmark_halfspace.md"), "w") as f:
+        f.write(text)
+    print("written to doc/benchmark_halfspace.md")
+
+
+if __name__ == "__main__":
+    main()
