@@ -2,27 +2,54 @@
 
 namespace dualcontact
 {
-  ContactConstraint make_contact_constraint(const std::vector<Point<2>> &points,
+  ContactConstraint make_contact_constraint(const std::vector<Point<3>> &points,
+                                            const std::vector<Tensor<1, 3>> &normals,
                                             const Stamp &stamp, const double depth,
                                             const std::string &condition)
   {
     ContactConstraint constraint;
     constraint.direction.resize(points.size());
     constraint.gap.reinit(points.size());
-    constraint.normal_only = (condition == "normal gap");
+    constraint.normal_only = true;
     for (unsigned int k = 0; k < points.size(); ++k)
-      if (constraint.normal_only)
-        {
-          constraint.direction[k][2] = -1.;
-          constraint.gap[k]          = stamp.height(points[k]) - depth;
-        }
-      else
-        {
-          const Tensor<1, 3> grad = stamp.level_set_gradient(points[k], depth);
-          const double       norm = grad.norm();
-          constraint.direction[k] = -grad / norm;
-          constraint.gap[k]       = stamp.level_set(points[k], depth) / norm;
-        }
+      {
+        if (condition == "normal gap")
+          {
+            constraint.direction[k] = normals[k];
+            constraint.gap[k]       = stamp.distance_along(points[k], normals[k], depth);
+          }
+        else
+          {
+            const Tensor<1, 3> grad = stamp.level_set_gradient(points[k], depth);
+            const double       norm = grad.norm();
+            constraint.direction[k] = -grad / norm;
+            constraint.gap[k]       = stamp.level_set(points[k], depth) / norm;
+          }
+        const Tensor<1, 3> &c = constraint.direction[k];
+        constraint.normal_only &= (c[0] == 0 && c[1] == 0 && c[2] == -1);
+      }
     return constraint;
+  }
+
+  ContactConstraint make_contact_constraint(const std::vector<Point<2>> &surface_points,
+                                            const Stamp &stamp, const double depth,
+                                            const std::string &condition)
+  {
+    std::vector<Point<3>>     points;
+    std::vector<Tensor<1, 3>> normals(surface_points.size());
+    for (const auto &p : surface_points)
+      points.emplace_back(p[0], p[1], 0.);
+    for (auto &n : normals)
+      n[2] = -1.;
+    return make_contact_constraint(points, normals, stamp, depth, condition);
+  }
+
+  std::vector<unsigned int> ContactConstraint::within(const double limit) const
+  {
+    std::vector<unsigned int> kept;
+    for (unsigned int k = 0; k < gap.size(); ++k)
+      if (gap[k] < limit)
+        kept.push_back(k);
+    return kept;
   }
 } // namespace dualcontact

@@ -6,19 +6,49 @@
 
 namespace dualcontact
 {
-  double Stamp::level_set(const Point<2> &p, const double depth) const
+  double Stamp::level_set(const Point<3> &x, const double depth) const
   {
-    return -depth + height(p);
+    return x[2] - depth + height(Point<2>(x[0], x[1]));
   }
 
-  Tensor<1, 3> Stamp::level_set_gradient(const Point<2> &p, double) const
+  Tensor<1, 3> Stamp::level_set_gradient(const Point<3> &x, double) const
   {
-    const Tensor<1, 2> g = height_gradient(p);
+    const Tensor<1, 2> g = height_gradient(Point<2>(x[0], x[1]));
     Tensor<1, 3>       n;
     n[0] = g[0];
     n[1] = g[1];
     n[2] = 1.;
     return n;
+  }
+
+  double Stamp::distance_along(const Point<3> &x, const Tensor<1, 3> &n,
+                               const double depth) const
+  {
+    // Newton on psi(t) = Psi_vertical(x + t n), Psi_vertical = x3 - delta + f:
+    // its zero is where the ray meets the stamp surface x3 = delta - f.
+    auto psi = [&](const double t) {
+      const Point<3> y = x + t * n;
+      return y[2] - depth + height(Point<2>(y[0], y[1]));
+    };
+    auto dpsi = [&](const double t) {
+      const Point<3>     y = x + t * n;
+      const Tensor<1, 2> g = height_gradient(Point<2>(y[0], y[1]));
+      return n[2] + g[0] * n[0] + g[1] * n[1];
+    };
+    if (n[2] >= 0 && dpsi(0) >= 0)
+      return out_of_reach; // facing away from the stamp
+    double t = 0;
+    for (unsigned int it = 0; it < 50; ++it)
+      {
+        const double slope = dpsi(t);
+        if (!(std::abs(slope) > 1e-12))
+          return out_of_reach;
+        const double step = psi(t) / slope;
+        t -= step;
+        if (std::abs(step) <= 1e-14 * (1 + std::abs(t)))
+          return std::abs(psi(t)) < 1e-9 * (1 + std::abs(t)) ? t : out_of_reach;
+      }
+    return out_of_reach;
   }
 
   namespace
@@ -44,25 +74,22 @@ namespace dualcontact
       }
 
       // Exact distance to the sphere centred at (0, 0, depth - R).
-      double level_set(const Point<2> &p, const double depth) const override
+      double level_set(const Point<3> &x, const double depth) const override
       {
-        const double dz = R - depth;
-        return std::sqrt(p.norm_square() + dz * dz) - R;
+        return (x - centre(depth)).norm() - R;
       }
 
-      Tensor<1, 3> level_set_gradient(const Point<2> &p, const double depth) const override
+      Tensor<1, 3> level_set_gradient(const Point<3> &x, const double depth) const override
       {
-        Tensor<1, 3> n;
-        n[0]             = p[0];
-        n[1]             = p[1];
-        n[2]             = R - depth;
-        return n / n.norm();
+        const Tensor<1, 3> d = x - centre(depth);
+        return d / d.norm();
       }
 
       double hertz_radius() const override { return R; }
 
     private:
       const double R;
+      Point<3>     centre(const double depth) const { return Point<3>(0, 0, depth - R); }
     };
 
     class Paraboloid : public Stamp
@@ -90,7 +117,7 @@ namespace dualcontact
       explicit FlatPunch(const double radius) : a(radius) {}
       double height(const Point<2> &p) const override
       {
-        return p.norm() <= a ? 0. : 1e3 * a;
+        return p.norm() <= a ? 0. : 1e3 * a; // a wall: out of reach
       }
       Tensor<1, 2> height_gradient(const Point<2> &) const override
       {

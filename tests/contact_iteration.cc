@@ -108,7 +108,8 @@ int main()
     for (unsigned k = 0; k < n; ++k)
       {
         // The contact force acts along the stamp normal.
-        const Tensor<1, 3> normal = s.stamp->level_set_gradient(s.points[k], depth);
+        const Point<3>     x(s.points[k][0], s.points[k][1], 0.);
+        const Tensor<1, 3> normal = s.stamp->level_set_gradient(x, depth);
         for (unsigned d = 0; d < 3; ++d)
           t[d * n + k] = -p[k] * normal[d] / normal.norm();
       }
@@ -116,9 +117,10 @@ int main()
     double worst_violation = 0, worst_gap_in_contact = 0, tangential = 0;
     for (unsigned k = 0; k < n; ++k)
       {
-        const Tensor<1, 3> grad = s.stamp->level_set_gradient(s.points[k], depth);
+        const Point<3>     x(s.points[k][0], s.points[k][1], 0.);
+        const Tensor<1, 3> grad = s.stamp->level_set_gradient(x, depth);
         const double       value =
-          s.stamp->level_set(s.points[k], depth) +
+          s.stamp->level_set(x, depth) +
           (u[k] * grad[0] + u[n + k] * grad[1] + u[2 * n + k] * grad[2]);
         worst_violation = std::max(worst_violation, -value);
         if (p[k] < 0)
@@ -141,14 +143,15 @@ int main()
     CHECK(centre_linearized > 1.02 * centre_normal);
   }
 
-  // A flat punch has grad Psi = e3 where it can touch: both conditions agree.
+  // A flat punch has grad Psi = e3 everywhere: both conditions agree, and
+  // the linearized one is recognised as needing the normal block only.
   {
     Setup           a(12, "flat punch", "linearized"), b(12, "flat punch", "normal gap");
     PrimalProblem   pa(*a.body, a.constraint.gap), pb(*b.body, b.constraint.gap);
     IterationResult ra, rb;
     Vector<double>  diff = solve(pa, ra);
     diff -= solve(pb, rb);
-    CHECK(!a.constraint.normal_only && b.constraint.normal_only);
+    CHECK(a.constraint.normal_only && b.constraint.normal_only);
     CHECK(diff.linfty_norm() < 1e-10);
   }
 

@@ -6,8 +6,9 @@
  * form both conditions of (4.1) share: c . u <= g, the contact traction on the
  * body being t = p c with p <= 0 (compressive, the paper's sign).
  *
- * - normal gap: c = -e3 (the body's outward normal), g = delta_N = f - delta:
- *   c . u = u_N, the outward normal displacement.
+ * - normal gap: c = n (the body's outward normal), g = delta_N, the distance
+ *   along n to the stamp: c . u = u_N, the outward normal displacement. On the
+ *   half-space n = -e3 and delta_N = f - delta.
  * - linearized: Psi + u . grad Psi >= 0, divided by |grad Psi|:
  *   c = -grad Psi / |grad Psi| (minus the stamp normal), g = Psi / |grad Psi|.
  */
@@ -29,13 +30,23 @@ namespace dualcontact
     Vector<double>            gap; ///< g [L]
     /** True when every c is -e3, so only normal components are needed. */
     bool normal_only = true;
+
+    /** @brief Forget the points with g >= @p limit (beyond the greatest possible contact zone). */
+    std::vector<unsigned int> within(double limit) const;
   };
 
   /**
-   * @brief The constraint at the surface points @p points (on x3 = 0) for the
-   * stamp at approach @p depth; @p condition is "normal gap" or "linearized".
+   * @brief The constraint at the body's surface points @p points, with
+   * outward unit normals @p normals, for the stamp at approach @p depth;
+   * @p condition is "normal gap" or "linearized".
    */
-  ContactConstraint make_contact_constraint(const std::vector<Point<2>> &points,
+  ContactConstraint make_contact_constraint(const std::vector<Point<3>> &points,
+                                            const std::vector<Tensor<1, 3>> &normals,
+                                            const Stamp &stamp, double depth,
+                                            const std::string &condition);
+
+  /** @brief The half-space surface: points (x, y, 0), normals -e3. */
+  ContactConstraint make_contact_constraint(const std::vector<Point<2>> &surface_points,
                                             const Stamp &stamp, double depth,
                                             const std::string &condition);
 } // namespace dualcontact

@@ -33,13 +33,23 @@ namespace dualcontact
 
     /**
      * @brief A function Psi of space, >= 0 outside the stamp at approach
-     * @p depth and 0 on its surface, with its gradient, both at the surface
-     * point (p, 0): used by the linearized condition Psi + u . grad Psi >= 0.
-     * The default is Psi = x3 - delta + f(x, y); the sphere overrides it with
-     * the exact distance to its surface.
+     * @p depth and 0 on its surface, and its gradient, at the point @p x:
+     * used by the linearized condition Psi + u . grad Psi >= 0. The default
+     * is Psi = x3 - delta + f(x1, x2); the sphere overrides it with the exact
+     * distance to its surface.
      */
-    virtual double       level_set(const Point<2> &p, double depth) const;
-    virtual Tensor<1, 3> level_set_gradient(const Point<2> &p, double depth) const;
+    virtual double       level_set(const Point<3> &x, double depth) const;
+    virtual Tensor<1, 3> level_set_gradient(const Point<3> &x, double depth) const;
+
+    /**
+     * @brief Distance t from @p x along the unit vector @p n to the stamp's
+     * surface (negative where x is inside the stamp), the initial normal gap
+     * delta_N; a large value where the ray misses the stamp.
+     */
+    double distance_along(const Point<3> &x, const Tensor<1, 3> &n, double depth) const;
+
+    /** @brief The gap value standing for "out of reach" [L]. */
+    static constexpr double out_of_reach = 1e30;
 
     /** @brief Radius R for sphere and paraboloid (used for the Hertz values), else 0. */
     virtual double hertz_radius() const { return 0.; }
