@@ -24,7 +24,11 @@ set(DUALCONTACT_SOURCES
   source/contact_condition.cc
   source/halfspace_kernels.cc
   source/contact_problem.cc
+  source/fem_body.cc
+  source/fem_mesh.cc
   source/halfspace_operator.cc
+  source/halfspace_engine.cc
+  source/fem_engine.cc
   source/hertz.cc
   source/influence_operator.cc
   source/input_error.cc

@@ -41,7 +41,7 @@ int main(int argc, char **argv)
                                               ParameterHandler::PRM);
           return ExitCode::converged;
         }
-      read_scene(cl, prm, scene);
+      const EntryLocator locate = read_scene(cl, prm, scene);
       if (!cl.print_parameters.empty())
         {
           if (root)
@@ -56,7 +56,7 @@ int main(int argc, char **argv)
             std::cout << "dualcontact: " << cl.scene_file << ": the scene is valid\n";
           return ExitCode::converged;
         }
-      return run_scene(cl, scene, prm, comm);
+      return run_scene(cl, scene, prm, locate, comm);
     }
   catch (const InputError &e)
     {

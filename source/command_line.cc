@@ -134,8 +134,8 @@ namespace dualcontact
     }
   } // namespace
 
-  void read_scene(const CommandLine &cl, ParameterHandler &prm,
-                  SceneParameters &scene)
+  EntryLocator read_scene(const CommandLine &cl, ParameterHandler &prm,
+                          SceneParameters &scene)
   {
     SceneParameters::declare(prm);
 
@@ -181,11 +181,13 @@ namespace dualcontact
         overridden.insert(path);
       }
 
-    const std::string file = cl.scene_file;
-    scene.parse(prm, [&](const std::string &entry) {
+    const std::string  file   = cl.scene_file;
+    const EntryLocator locate = [file, overridden](const std::string &entry) {
       if (overridden.count(entry))
         return std::string("--set");
       return locate_entry(file, entry);
-    });
+    };
+    scene.parse(prm, locate);
+    return locate;
   }
 } // namespace dualcontact

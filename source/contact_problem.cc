@@ -32,15 +32,13 @@ namespace dualcontact
     surface.compliance(v, out);
   }
 
-  void DualProblem::initial_iterate(const double pressure, Vector<double> &x)
+  void DualProblem::initial_iterate(double, Vector<double> &x)
   {
-    // The displacement of the paper's p^0, made admissible.
-    Vector<double> p(surface.n_points());
-    p = -pressure;
-    surface.compliance(p, x);
+    // The stamp's own surface where it overlaps the undeformed body, zero
+    // elsewhere: admissible, and it needs no solve (nor the primal system).
+    x.reinit(surface.n_points());
     for (unsigned int k = 0; k < x.size(); ++k)
-      x[k] = std::min(x[k], gap[k]);
-    warm_start = p;
+      x[k] = std::min(gap[k], 0.);
   }
 
   void DualProblem::evaluate(const Vector<double> &w, Vector<double> &r)

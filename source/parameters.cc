@@ -31,10 +31,16 @@ namespace dualcontact
   void BodyParameters::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("Body");
-    prm.declare_entry("Model", "half-space", Selection("half-space"),
-                      "The elastic body. half-space: an elastic half-space "
-                      "x3 > 0 whose Green's function is known (Boussinesq-"
-                      "Cerruti); its surface is discretised on a square grid.");
+    prm.declare_entry("Model", "half-space", Selection("half-space|block|hemisphere|gmsh"),
+                      "The elastic body. half-space: x3 > 0 with its known "
+                      "Green's function (Boussinesq-Cerruti) on a square grid. "
+                      "The others are meshed with finite elements: block: "
+                      "|x1|, |x2| <= width/2, 0 <= x3 <= height, S_c the face "
+                      "x3 = 0, fixed at x3 = height (a thin block is a layer "
+                      "on a rigid foundation); hemisphere: a solid half ball "
+                      "of radius R with its pole at the origin and its curved "
+                      "side, S_c, towards the stamp, fixed on its flat face; "
+                      "gmsh: a mesh file with physical tags as boundary ids.");
     prm.enter_subsection("Half-space");
     prm.declare_entry("Grid side length", "1", Double(0, max_double),
                       "[L] Side l of the square that encloses the greatest "
@@ -50,6 +56,57 @@ namespace dualcontact
                       "for M <= 8 and fft otherwise (faster from M = 16 on, "
                       "doc/benchmark_halfspace.md).");
     prm.leave_subsection();
+
+    prm.enter_subsection("Finite element");
+    prm.declare_entry("Dimension", "3", Integer(2, 3),
+                      "[-] 3, or 2 for plane strain (x1 along the surface, "
+                      "x2 the depth direction playing x3).");
+    prm.declare_entry("Degree", "1", Integer(1, 2), "[-] Degree of the FE_Q elements.");
+    prm.declare_entry("Global refinements", "2", Integer(0, 10),
+                      "[-] Uniform refinements of the coarse mesh.");
+    prm.declare_entry("Local refinements", "2", Integer(0, 10),
+                      "[-] Further refinements of the cells within 'Refinement "
+                      "radius' of the first contact point, so that the contact "
+                      "zone is resolved without refining the whole body.");
+    prm.declare_entry("Refinement radius", "0.6", Double(0, max_double),
+                      "[L] Radius around the first contact point (the origin) "
+                      "refined 'Local refinements' more times.");
+    prm.declare_entry("Linear solver", "cg-amg", Selection("cg-amg|direct"),
+                      "cg-amg: conjugate gradients with Trilinos ML algebraic "
+                      "multigrid given the rigid-body modes; direct: Amesos "
+                      "(KLU) factorization, for small problems.");
+    prm.declare_entry("Linear solver tolerance", "1e-10", Double(0, 1),
+                      "[-] Relative residual at which each elastic solve stops.");
+    prm.declare_entry("Maximum linear iterations", "2000", Integer(1),
+                      "[-] Cap on the CG iterations of one solve; reaching it "
+                      "stops the run (exit status 5).");
+    prm.declare_entry("Contact zone gap", "0.5", Double(0, max_double),
+                      "[L] The greatest possible contact zone: S_c keeps the "
+                      "surface points whose initial gap delta_N is below this; "
+                      "the rest of the contact boundary is traction-free and "
+                      "takes no part in the iteration.");
+    prm.declare_entry("Symmetry", "none", Selection("none|half|quarter"),
+                      "Model a half (x1 >= 0) or a quarter (x1, x2 >= 0) of a "
+                      "block with symmetry planes (zero normal displacement); "
+                      "forces and areas are reported for the whole body.");
+    prm.enter_subsection("Block");
+    prm.declare_entry("Width", "4", Double(0, max_double), "[L] Side along x1 and x2.");
+    prm.declare_entry("Height", "2", Double(0, max_double), "[L] Thickness along x3.");
+    prm.leave_subsection();
+    prm.enter_subsection("Hemisphere");
+    prm.declare_entry("Radius", "1", Double(0, max_double), "[L] Radius of the half ball.");
+    prm.leave_subsection();
+    prm.enter_subsection("Gmsh");
+    prm.declare_entry("Mesh file", "", Anything(),
+                      "A gmsh .msh file (format 2 or 4), relative to the scene "
+                      "file's directory unless absolute; physical tags become "
+                      "boundary ids.");
+    prm.declare_entry("Contact boundary id", "1", Integer(0, 255),
+                      "[-] Physical tag of the candidate contact surface S_c.");
+    prm.declare_entry("Fixed boundary id", "2", Integer(0, 255),
+                      "[-] Physical tag of the fixed surface S_u (u = 0).");
+    prm.leave_subsection();
+    prm.leave_subsection();
     prm.leave_subsection();
   }
 
@@ -61,6 +118,30 @@ namespace dualcontact
     grid_side             = prm.get_double("Grid side length");
     grid_cells            = prm.get_integer("Grid cells per side");
     influence_application = prm.get("Influence matrix application");
+    prm.leave_subsection();
+    prm.enter_subsection("Finite element");
+    fe.dimension             = prm.get_integer("Dimension");
+    fe.degree                = prm.get_integer("Degree");
+    fe.global_refinements    = prm.get_integer("Global refinements");
+    fe.local_refinements     = prm.get_integer("Local refinements");
+    fe.refinement_radius     = prm.get_double("Refinement radius");
+    fe.linear_solver         = prm.get("Linear solver");
+    fe.linear_tolerance      = prm.get_double("Linear solver tolerance");
+    fe.max_linear_iterations = prm.get_integer("Maximum linear iterations");
+    fe.contact_zone_gap      = prm.get_double("Contact zone gap");
+    fe.symmetry              = prm.get("Symmetry");
+    prm.enter_subsection("Block");
+    fe.block_width  = prm.get_double("Width");
+    fe.block_height = prm.get_double("Height");
+    prm.leave_subsection();
+    prm.enter_subsection("Hemisphere");
+    fe.hemisphere_radius = prm.get_double("Radius");
+    prm.leave_subsection();
+    prm.enter_subsection("Gmsh");
+    fe.mesh_file           = prm.get("Mesh file");
+    fe.contact_boundary_id = prm.get_integer("Contact boundary id");
+    fe.fixed_boundary_id   = prm.get_integer("Fixed boundary id");
+    prm.leave_subsection();
     prm.leave_subsection();
     prm.leave_subsection();
   }
@@ -182,8 +263,8 @@ namespace dualcontact
                       "diverge).");
     prm.declare_entry("Initial pressure", "1", Double(0, max_double),
                       "[S] Magnitude of the uniform compressive pressure p^0 "
-                      "(the paper's p = 1); the dual iteration starts from the "
-                      "normal displacement this pressure produces, projected.");
+                      "(the paper's p = 1) the primal iteration starts from; "
+                      "the dual starts from u_N^0 = min(delta_N, 0).");
     prm.declare_entry("Tolerance", "1e-6", Double(0, max_double),
                       "[S] eps of the stopping rule; > 0. For the local rule a "
                       "pressure; for the global rules a sum of cell pressures, "
@@ -277,6 +358,19 @@ namespace dualcontact
     require(body.grid_side > 0, locate, "Body/Half-space/Grid side length",
             "must be > 0");
     require(stamp.radius > 0, locate, "Stamp/Radius", "must be > 0");
+    if (body.model != "half-space")
+      {
+        // Q1/Q2 displacement elements lock as nu -> 0.5 (REFERENCE.md 5).
+        require(material.poisson_ratio < 0.5, locate, "Material/Poisson ratio",
+                "must be < 0.5 for a finite-element body (incompressible "
+                "material needs a mixed formulation)");
+        require(body.fe.block_width > 0 && body.fe.block_height > 0, locate,
+                "Body/Finite element/Block/Width", "block sides must be > 0");
+        require(body.fe.symmetry == "none" || body.model == "block", locate,
+                "Body/Finite element/Symmetry", "symmetry planes are available for the block only");
+        require(body.model != "gmsh" || !body.fe.mesh_file.empty(), locate,
+                "Body/Finite element/Gmsh/Mesh file", "a gmsh body needs a mesh file");
+      }
     require(solver.step_size > 0, locate, "Solver/Step size", "must be > 0");
     require(solver.tolerance > 0, locate, "Solver/Tolerance", "must be > 0");
     require(loading.mode != "force" || loading.force > 0, locate,

@@ -1,5 +1,4 @@
-#include <dualcontact/contact_condition.h>
-#include <dualcontact/halfspace_operator.h>
+#include <dualcontact/contact_engine.h>
 #include <dualcontact/hertz.h>
 #include <dualcontact/input_error.h>
 #include <dualcontact/load_control.h>
@@ -50,26 +49,25 @@ namespace dualcontact
       double max_penetration = 0; ///< max (c . u - g) where in contact
     };
 
-    ContactMeasures measure(const SurfaceGrid &grid, const SurfaceState &state,
-                            const ContactConstraint &constraint)
+    ContactMeasures measure(const SurfaceState &state, const ContactConstraint &constraint,
+                            const Vector<double> &areas, const double symmetry)
     {
       ContactMeasures m;
       m.max_penetration = -std::numeric_limits<double>::infinity();
-      for (unsigned int k = 0; k < grid.n_cells(); ++k)
+      for (unsigned int k = 0; k < state.pressure.size(); ++k)
         {
           const double p = state.pressure[k];
-          m.total_force += p * constraint.direction[k][2] * grid.cell_area();
+          m.total_force += symmetry * p * constraint.direction[k][2] * areas[k];
           m.max_pressure = std::max(m.max_pressure, -p);
           if (state.contact[k] > 0.5)
             {
-              m.contact_area += grid.cell_area();
+              m.contact_area += symmetry * areas[k];
               m.max_penetration =
                 std::max(m.max_penetration, state.displacement[k] - constraint.gap[k]);
             }
         }
       if (m.contact_area == 0)
         m.max_penetration = 0;
-      m.centre_pressure = 0. - grid.sample(state.pressure, 0., 0.);
       return m;
     }
 
@@ -82,7 +80,7 @@ namespace dualcontact
   } // namespace
 
   int run_scene(const CommandLine &cl, const SceneParameters &scene,
-                const ParameterHandler &prm, MPI_Comm comm)
+                const ParameterHandler &prm, const EntryLocator &locate, MPI_Comm comm)
   {
     const auto start = std::chrono::steady_clock::now();
     const bool root  = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
@@ -97,7 +95,7 @@ namespace dualcontact
           prepare_output_directory(dir, !cl.output_directory.empty() ?
                                           "--output" :
                                           (!scene.output.directory.empty() ?
-                                             locate_entry(cl.scene_file, "Output/Directory") +
+                                             locate("Output/Directory") +
                                                ": entry 'Output/Directory'" :
                                              cl.scene_file));
         }
@@ -115,20 +113,13 @@ namespace dualcontact
       });
 
     // --- The discrete problem -------------------------------------------
-    const SurfaceGrid grid(scene.body.grid_side, scene.body.grid_cells);
-    const auto        stamp = make_stamp(scene.stamp);
-    std::vector<Point<2>> points(grid.n_cells());
-    for (unsigned int k = 0; k < grid.n_cells(); ++k)
-      points[k] = grid.centre(k);
-
-    const bool use_fft = scene.body.influence_application == "fft" ||
-                         (scene.body.influence_application == "automatic" &&
-                          grid.cells_per_side() > 8);
-    const std::string &condition = scene.contact.condition;
-    double             depth     = scene.loading.depth;
-    ContactConstraint  constraint = make_contact_constraint(points, *stamp, depth, condition);
-    HalfSpaceOperator  body(grid, scene.material.shear_modulus,
-                            scene.material.poisson_ratio, constraint, use_fft);
+    const auto  stamp  = make_stamp(scene.stamp);
+    const auto  engine = scene.body.model == "half-space" ?
+                           make_halfspace_engine(scene, *stamp) :
+                           make_fem_engine(scene, cl.scene_file, *stamp, comm, locate);
+    SurfaceOperator  &body       = engine->body();
+    double            depth      = scene.loading.depth;
+    ContactConstraint constraint = engine->constraint_at(depth);
     auto problem = make_contact_problem(scene.contact.algorithm, body, constraint.gap);
 
     IterationSettings settings;
@@ -140,42 +131,31 @@ namespace dualcontact
     settings.max_iterations    = scene.solver.max_iterations;
     settings.divergence_factor = scene.solver.divergence_factor;
 
-    // --- Profiles along the diameter y = 0 --------------------------------
     const double E_star =
       ClosedForms::contact_modulus(scene.material.shear_modulus, scene.material.poisson_ratio);
     const double R = stamp->hertz_radius();
-    auto profile_columns = [&](const SurfaceState &state) {
-      const auto          u = body.displacement(state.pressure);
-      std::vector<double> x, p, ux, uy, uz, gap;
-      for (unsigned int i = 0; i < grid.cells_per_side(); ++i)
-        {
-          const double xi = grid.centre(grid.index(i, 0))[0];
-          x.push_back(xi);
-          p.push_back(0. - grid.sample(state.pressure, xi, 0.));
-          ux.push_back(grid.sample(u[0], xi, 0.));
-          uy.push_back(grid.sample(u[1], xi, 0.));
-          uz.push_back(grid.sample(u[2], xi, 0.));
-          gap.push_back(grid.sample(constraint.gap, xi, 0.));
-        }
-      return Columns{{"x", x}, {"pressure", p}, {"u_x", ux}, {"u_y", uy},
-                     {"u_z", uz}, {"gap", gap}};
-    };
 
     std::unique_ptr<HistoryWriter> history;
     if (root)
       history = std::make_unique<HistoryWriter>(dir + "/history.csv");
     unsigned int load_step = 1, next_iteration = 0;
     auto observe = [&](const IterationRecord &rec, const SurfaceState &state) {
+      const auto &wanted = scene.output.profile_iterations;
+      const bool  profile_wanted =
+        std::find(wanted.begin(), wanted.end(), rec.iteration) != wanted.end();
+      // Profiles may need an operator application: every rank takes part.
+      Columns columns;
+      if (profile_wanted)
+        columns = engine->profile(state, constraint);
       if (!root)
         return;
-      history->write(rec, load_step, depth, 0. - grid.sample(state.pressure, 0., 0.));
-      const auto &wanted = scene.output.profile_iterations;
-      if (std::find(wanted.begin(), wanted.end(), rec.iteration) != wanted.end())
+      history->write(rec, load_step, depth, 0. - engine->at_centre(state.pressure));
+      if (profile_wanted)
         {
           std::ostringstream name;
           name << dir << "/profile_iteration_" << std::setw(4) << std::setfill('0')
                << rec.iteration << ".csv";
-          write_csv(name.str(), profile_columns(state));
+          write_csv(name.str(), columns);
         }
     };
 
@@ -183,10 +163,9 @@ namespace dualcontact
     problem->initial_iterate(scene.solver.initial_pressure, x);
 
     auto solve_at_depth = [&](const double d, const unsigned int step) {
-      depth     = d;
-      load_step = step;
-      constraint = make_contact_constraint(points, *stamp, depth, condition);
-      body.set_directions(constraint.direction);
+      depth      = d;
+      load_step  = step;
+      constraint = engine->constraint_at(depth);
       problem->set_gap(constraint.gap);
       // The dual iterate must stay admissible when the stamp moves.
       const Vector<double> &bound = problem->bound();
@@ -195,7 +174,9 @@ namespace dualcontact
       const IterationResult r =
         run_projected_iteration(*problem, x, settings, observe, next_iteration);
       next_iteration += r.iterations + 1;
-      return DepthSolve{measure(grid, problem->state(), constraint).total_force, r};
+      return DepthSolve{measure(problem->state(), constraint, body.point_areas(),
+                                engine->symmetry_factor()).total_force,
+                        r};
     };
 
     IterationResult    result;
@@ -228,15 +209,18 @@ namespace dualcontact
 
     // --- Results ------------------------------------------------------------
     const SurfaceState   &state = problem->state();
-    const ContactMeasures m     = measure(grid, state, constraint);
+    ContactMeasures       m     = measure(state, constraint, body.point_areas(),
+                                          engine->symmetry_factor());
+    m.centre_pressure           = 0. - engine->at_centre(state.pressure);
     const double          contact_radius = std::sqrt(m.contact_area / M_PI);
     const double          wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     Summary summary;
-    summary.add("engine", std::string("half-space"));
+    summary.add("engine", engine->name());
+    summary.add("body", scene.body.model);
     summary.add("algorithm", scene.contact.algorithm);
-    summary.add("condition", condition);
+    summary.add("condition", scene.contact.condition);
     summary.add("stamp", scene.stamp.shape);
     summary.add("loading", scene.loading.mode);
     summary.add("converged", result.converged);
@@ -252,14 +236,11 @@ namespace dualcontact
     summary.add("in_contact", m.contact_area > 0);
     summary.add("max_penetration", m.max_penetration);
     summary.add("step_size", settings.step);
-    summary.add("grid_cells_per_side", long(grid.cells_per_side()));
-    summary.add("grid_side", grid.side());
-    summary.add("influence_application", std::string(use_fft ? "fft" : "dense"));
+    summary.add("contact_points", long(body.n_points()));
     summary.add("operator_applications", long(body.n_applications));
     summary.add("seconds_per_application",
                 body.n_applications ? body.application_seconds / body.n_applications : 0.);
-    summary.add("cg_iterations", long(body.cg_iterations));
-    summary.add("operator_memory_mb", body.influence().memory_consumption() / 1048576.);
+    engine->add_to_summary(summary);
     summary.add("peak_memory_mb", peak_memory_mb());
     summary.add("wall_seconds", wall);
     summary.add("mpi_ranks", long(dealii::Utilities::MPI::n_mpi_processes(comm)));
@@ -287,40 +268,32 @@ namespace dualcontact
       summary.add("closed_form_total_force",
                   ClosedForms::flat_punch_force(scene.stamp.radius, depth, E_star));
 
+    // Profiles and fields may need collective work: all ranks call them.
+    Columns columns = engine->profile(state, constraint);
+    if (R > 0)
+      {
+        std::vector<double> hp, hu;
+        for (const double xi : columns[0].second)
+          {
+            hp.push_back(hertz.pressure(std::abs(xi)));
+            hu.push_back(hertz.displacement(std::abs(xi), E_star));
+          }
+        columns.emplace_back("hertz_pressure", hp);
+        columns.emplace_back("hertz_u_z", hu);
+      }
+    if (scene.output.write_vtu && (engine->name() == "fem" || root))
+      engine->write_fields(dir, state, constraint);
     if (root)
       {
         write_file_atomically(dir + "/summary.json",
                               [&](std::ostream &o) { summary.write_json(o); });
-        Columns columns = profile_columns(state);
-        if (R > 0)
-          {
-            std::vector<double> hp, hu;
-            for (const double xi : columns[0].second)
-              {
-                hp.push_back(hertz.pressure(std::abs(xi)));
-                hu.push_back(hertz.displacement(std::abs(xi), E_star));
-              }
-            columns.emplace_back("hertz_pressure", hp);
-            columns.emplace_back("hertz_u_z", hu);
-          }
         write_csv(dir + "/profile_final.csv", columns);
-        if (scene.output.write_vtu)
-          {
-            const auto     u = body.displacement(state.pressure);
-            Vector<double> magnitude = state.pressure;
-            for (auto &v : magnitude)
-              v = 0. - v;
-            write_surface_vtu(dir + "/surface.vtu", grid,
-                              {{"pressure", &magnitude}, {"u_x", &u[0]}, {"u_y", &u[1]},
-                               {"u_z", &u[2]}, {"gap", &constraint.gap},
-                               {"contact", &state.contact}});
-          }
       }
 
     // --- Screen -----------------------------------------------------------
     out << "dualcontact: " << cl.scene_file << " -> " << dir << "/\n"
-        << "  half-space, " << grid.cells_per_side() << " x " << grid.cells_per_side()
-        << " cells, " << scene.contact.algorithm << " iteration, " << condition
+        << "  " << engine->describe() << ", " << scene.contact.algorithm << " iteration, "
+        << scene.contact.condition
         << " condition, stamp " << scene.stamp.shape << ", depth " << fixed(depth) << "\n"
         << "  " << (result.converged ? "converged" : "NOT converged") << " after "
         << (next_iteration > 0 ? next_iteration - 1 : 0) << " iterations ("
@@ -343,9 +316,7 @@ namespace dualcontact
           out << "  (Hertz is the paraboloid approximation of the sphere)\n";
       }
     if (scene.output.print_timings)
-      out << "  wall time " << fixed(wall, 3) << " s, " << body.n_applications
-          << " operator applications of " << fixed(1e3 * body.application_seconds / std::max(1u, body.n_applications), 3)
-          << " ms each\n";
+      out << "  wall time " << fixed(wall, 3) << " s; " << engine->timing_line() << "\n";
 
     if (!failure.empty())
       {

@@ -4,6 +4,7 @@ set(DUALCONTACT_UNIT_TESTS
   influence_operator
   hertz_convergence
   contact_iteration
+  fem_operators
 )
 foreach(_test ${DUALCONTACT_UNIT_TESTS})
   add_executable(test_${_test} ${_test}.cc)

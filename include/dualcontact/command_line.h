@@ -35,8 +35,9 @@ namespace dualcontact
   /**
    * @brief Declare all entries in @p prm, read the scene file, apply the
    * overrides and parse into @p scene. Every mistake becomes an InputError
-   * naming the file, line and entry.
+   * naming the file, line and entry. Returns where each entry got its value,
+   * for messages about the scene found later.
    */
-  void read_scene(const CommandLine &command_line, ParameterHandler &prm,
-                  SceneParameters &scene);
+  EntryLocator read_scene(const CommandLine &command_line, ParameterHandler &prm,
+                          SceneParameters &scene);
 } // namespace dualcontact

@@ -33,7 +33,11 @@ namespace dualcontact
 
     virtual std::string name() const = 0;
 
-    /** @brief x^0 from a uniform compressive pressure of magnitude @p pressure. */
+    /**
+     * @brief x^0: the primal starts from a uniform compressive pressure of
+     * magnitude @p pressure (the paper's p^0 = 1); the dual from
+     * u_N^0 = min(delta_N, 0).
+     */
     virtual void initial_iterate(double pressure, Vector<double> &x) = 0;
 
     /** @brief The projection bound: x <= bound. */

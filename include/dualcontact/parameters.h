@@ -17,11 +17,33 @@ namespace dualcontact
 {
   using dealii::ParameterHandler;
 
+  /** @brief A finite body meshed with finite elements. */
+  struct FiniteElementParameters
+  {
+    unsigned int dimension; ///< 3, or 2 for plane strain
+    unsigned int degree; ///< FE_Q degree, 1 or 2
+    unsigned int global_refinements;
+    unsigned int local_refinements; ///< extra levels near the stamp axis
+    double       refinement_radius; ///< [L] where the local refinements go
+    std::string  linear_solver; ///< "cg-amg" or "direct"
+    double       linear_tolerance; ///< relative residual of each solve
+    unsigned int max_linear_iterations;
+    double       contact_zone_gap; ///< [L] S_c keeps points whose initial gap is below this
+    std::string  symmetry; ///< none | half | quarter
+    // Shapes
+    double      block_width; ///< [L] side of the block (x1, x2)
+    double      block_height; ///< [L] thickness along x3
+    double      hemisphere_radius; ///< [L]
+    std::string mesh_file; ///< gmsh .msh
+    unsigned int contact_boundary_id, fixed_boundary_id;
+  };
+
   /** @brief Which elastic body, and how it is discretised. */
   struct BodyParameters
   {
-    /** "half-space": the body is an elastic half-space, known Green's function. */
+    /** half-space | block | hemisphere | gmsh */
     std::string model;
+    FiniteElementParameters fe;
     /** Side l of the square grid that encloses the greatest possible contact zone [L]. */
     double grid_side;
     /** Cells M along each side of the grid. */

@@ -18,7 +18,8 @@ namespace dualcontact
    * directory that cannot be written.
    */
   int run_scene(const CommandLine &command_line, const SceneParameters &scene,
-                const ParameterHandler &prm, MPI_Comm communicator);
+                const ParameterHandler &prm, const EntryLocator &locate,
+                MPI_Comm communicator);
 
   /** @brief The directory results go to: --output, Output/Directory, or output/<scene name>. */
   std::string output_directory(const CommandLine &command_line,

@@ -1,0 +1,116 @@
+#include <dualcontact/contact_engine.h>
+#include <dualcontact/halfspace_operator.h>
+
+#include <sstream>
+
+namespace dualcontact
+{
+  namespace
+  {
+    /** The elastic half-space on its square surface grid. */
+    class HalfSpaceEngine : public ContactEngine
+    {
+    public:
+      HalfSpaceEngine(const SceneParameters &scene, const Stamp &stamp)
+        : scene(scene)
+        , stamp(stamp)
+        , grid(scene.body.grid_side, scene.body.grid_cells)
+      {
+        for (unsigned int k = 0; k < grid.n_cells(); ++k)
+          points.push_back(grid.centre(k));
+        use_fft = scene.body.influence_application == "fft" ||
+                  (scene.body.influence_application == "automatic" && grid.cells_per_side() > 8);
+        const ContactConstraint c = constraint_for(scene.loading.depth);
+        op = std::make_unique<HalfSpaceOperator>(grid, scene.material.shear_modulus,
+                                                 scene.material.poisson_ratio, c, use_fft);
+      }
+
+      std::string name() const override { return "half-space"; }
+      std::string describe() const override
+      {
+        std::ostringstream s;
+        s << "half-space, " << grid.cells_per_side() << " x " << grid.cells_per_side()
+          << " cells, [B] " << (use_fft ? "by FFT" : "dense");
+        return s.str();
+      }
+      SurfaceOperator &body() override { return *op; }
+
+      ContactConstraint constraint_at(const double depth) override
+      {
+        ContactConstraint c = constraint_for(depth);
+        op->set_directions(c.direction);
+        return c;
+      }
+
+      double at_centre(const Vector<double> &field) const override
+      {
+        return grid.sample(field, 0., 0.);
+      }
+
+      Columns profile(const SurfaceState &state, const ContactConstraint &c) override
+      {
+        const auto          u = op->displacement(state.pressure);
+        std::vector<double> x, p, ux, uy, uz, gap;
+        for (unsigned int i = 0; i < grid.cells_per_side(); ++i)
+          {
+            const double xi = grid.centre(grid.index(i, 0))[0];
+            x.push_back(xi);
+            p.push_back(0. - grid.sample(state.pressure, xi, 0.));
+            ux.push_back(grid.sample(u[0], xi, 0.));
+            uy.push_back(grid.sample(u[1], xi, 0.));
+            uz.push_back(grid.sample(u[2], xi, 0.));
+            gap.push_back(grid.sample(c.gap, xi, 0.));
+          }
+        return Columns{{"x", x}, {"pressure", p}, {"u_x", ux}, {"u_y", uy}, {"u_z", uz}, {"gap", gap}};
+      }
+
+      void write_fields(const std::string &dir, const SurfaceState &state,
+                        const ContactConstraint &c) override
+      {
+        const auto     u         = op->displacement(state.pressure);
+        Vector<double> magnitude = state.pressure;
+        for (auto &v : magnitude)
+          v = 0. - v;
+        write_surface_vtu(dir + "/surface.vtu", grid,
+                          {{"pressure", &magnitude}, {"u_x", &u[0]}, {"u_y", &u[1]},
+                           {"u_z", &u[2]}, {"gap", &c.gap}, {"contact", &state.contact}});
+      }
+
+      void add_to_summary(Summary &summary) const override
+      {
+        summary.add("grid_cells_per_side", long(grid.cells_per_side()));
+        summary.add("grid_side", grid.side());
+        summary.add("influence_application", std::string(use_fft ? "fft" : "dense"));
+        summary.add("cg_iterations", long(op->cg_iterations));
+        summary.add("operator_memory_mb", op->influence().memory_consumption() / 1048576.);
+      }
+
+      std::string timing_line() const override
+      {
+        std::ostringstream s;
+        s << op->n_applications << " operator applications of "
+          << 1e3 * op->application_seconds / std::max(1u, op->n_applications) << " ms each";
+        return s.str();
+      }
+
+    private:
+      const SceneParameters             &scene;
+      const Stamp                       &stamp;
+      const SurfaceGrid                  grid;
+      std::vector<Point<2>>              points;
+      bool                               use_fft;
+      std::unique_ptr<HalfSpaceOperator> op;
+
+      ContactConstraint constraint_for(const double depth) const
+      {
+        return make_contact_constraint(points, stamp, depth, scene.contact.condition);
+      }
+    };
+  } // namespace
+
+  std::unique_ptr<ContactEngine> make_halfspace_engine(const SceneParameters &scene,
+                                                       const Stamp &stamp)
+  {
+    return std::make_unique<HalfSpaceEngine>(scene, stamp);
+  }
+} // namespace dualcontact
