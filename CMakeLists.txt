@@ -24,6 +24,7 @@ set(DUALCONTACT_SOURCES
   source/contact_condition.cc
   source/halfspace_kernels.cc
   source/contact_problem.cc
+  source/elasticity.cc
   source/fem_body.cc
   source/fem_mesh.cc
   source/halfspace_operator.cc

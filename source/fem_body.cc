@@ -1,3 +1,4 @@
+#include <dualcontact/elasticity.h>
 #include <dualcontact/fem_body.h>
 #include <dualcontact/input_error.h>
 
@@ -350,10 +351,8 @@ namespace dualcontact
               cell->face(f)->get_dof_indices(face_dofs);
               surface_dofs.insert(face_dofs.begin(), face_dofs.end());
             }
-    const QGauss<dim>  quadrature(fe.degree + 1);
-    FEValues<dim>      fv(mapping, fe, quadrature, update_gradients | update_JxW_values);
-    const double       G = scene.material.shear_modulus, nu = scene.material.poisson_ratio;
-    const double       lambda = 2 * G * nu / (1 - 2 * nu);
+    const QGauss<dim> quadrature(fe.degree + 1);
+    FEValues<dim>     fv(mapping, fe, quadrature, update_gradients | update_JxW_values);
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
     surface_cells.clear();
     surface_cell_matrices.clear();
@@ -365,19 +364,8 @@ namespace dualcontact
                            [&](auto d) { return surface_dofs.count(d) > 0; }))
             continue;
           fv.reinit(cell);
-          FullMatrix<double> k(dofs.size(), dofs.size());
-          for (unsigned q = 0; q < quadrature.size(); ++q)
-            for (unsigned i = 0; i < dofs.size(); ++i)
-              {
-                const Tensor<2, dim> gi = fv[FEValuesExtractors::Vector(0)].gradient(i, q);
-                const double         di = trace(gi);
-                for (unsigned j = 0; j < dofs.size(); ++j)
-                  {
-                    const Tensor<2, dim> gj = fv[FEValuesExtractors::Vector(0)].gradient(j, q);
-                    k(i, j) += (lambda * di * trace(gj) +
-                                G * scalar_product(gi + transpose(gi), gj)) * fv.JxW(q);
-                  }
-              }
+          FullMatrix<double> k;
+          elastic_cell_matrix(fv, scene.material.shear_modulus, scene.material.poisson_ratio, k);
           surface_cells.push_back(cell);
           surface_cell_matrices.push_back(k);
         }
@@ -417,27 +405,13 @@ namespace dualcontact
 
     const QGauss<dim> quadrature(fe.degree + 1);
     FEValues<dim>     fv(mapping, fe, quadrature, update_gradients | update_JxW_values);
-    const double      G = scene.material.shear_modulus, nu = scene.material.poisson_ratio;
-    const double      lambda = 2 * G * nu / (1 - 2 * nu);
-    const FEValuesExtractors::Vector     u(0);
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
-    FullMatrix<double>                   k(dofs.size(), dofs.size());
-    std::vector<Tensor<2, dim>>          grad(dofs.size());
+    FullMatrix<double>                   k;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           fv.reinit(cell);
-          k = 0;
-          for (unsigned q = 0; q < quadrature.size(); ++q)
-            {
-              for (unsigned i = 0; i < dofs.size(); ++i)
-                grad[i] = fv[u].gradient(i, q);
-              for (unsigned i = 0; i < dofs.size(); ++i)
-                for (unsigned j = 0; j < dofs.size(); ++j)
-                  k(i, j) += (lambda * trace(grad[i]) * trace(grad[j]) +
-                              G * scalar_product(grad[i] + transpose(grad[i]), grad[j])) *
-                             fv.JxW(q);
-            }
+          elastic_cell_matrix(fv, scene.material.shear_modulus, scene.material.poisson_ratio, k);
           cell->get_dof_indices(dofs);
           system->constraints.distribute_local_to_global(k, dofs, system->matrix);
         }
@@ -671,16 +645,14 @@ namespace dualcontact
       subdomain(tria->n_active_cells());
     const QMidpoint<dim> midpoint;
     FEValues<dim>        fv(mapping, fe, midpoint, update_gradients);
-    const double         G = scene.material.shear_modulus, nu = scene.material.poisson_ratio;
-    const double         lambda = 2 * G * nu / (1 - 2 * nu);
     std::vector<Tensor<2, dim>> grad(1);
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           fv.reinit(cell);
           fv[FEValuesExtractors::Vector(0)].get_function_gradients(last_solution, grad);
-          const SymmetricTensor<2, dim> eps = symmetrize(grad[0]);
-          SymmetricTensor<2, dim> sigma = 2 * G * eps + lambda * trace(eps) * unit_symmetric_tensor<dim>();
+          const SymmetricTensor<2, dim> sigma =
+            stress(grad[0], scene.material.shear_modulus, scene.material.poisson_ratio);
           const SymmetricTensor<2, dim> dev = deviator(sigma);
           von_mises[cell->active_cell_index()] = std::sqrt(1.5 * (dev * dev));
           sigma_33[cell->active_cell_index()]  = sigma[dim - 1][dim - 1];

@@ -168,12 +168,13 @@ namespace dualcontact
   {
     prm.enter_subsection("Stamp");
     prm.declare_entry("Shape", "sphere",
-                      Selection("sphere|paraboloid|flat punch|expression"),
+                      Selection("sphere|paraboloid|flat punch|plane|expression"),
                       "The rigid stamp, its lowest point on the axis x = y = 0. "
                       "sphere: a ball of radius R; paraboloid: its Hertz "
                       "approximation r^2/(2R); flat punch: a flat-ended "
-                      "cylinder of radius R; expression: the height f(x,y) "
-                      "given by 'Profile'.");
+                      "cylinder of radius R; plane: a rigid flat x3 = delta "
+                      "(to press a curved body onto); expression: the height "
+                      "f(x,y) given by 'Profile'.");
     prm.declare_entry("Radius", "1", Double(0, max_double),
                       "[L] R: radius of the sphere or paraboloid, or of the "
                       "flat punch.");

@@ -133,7 +133,11 @@ namespace dualcontact
 
     const double E_star =
       ClosedForms::contact_modulus(scene.material.shear_modulus, scene.material.poisson_ratio);
-    const double R = stamp->hertz_radius();
+    // Hertz applies with the radius of the curved partner: the stamp's, or
+    // the body's when a hemisphere is pressed onto a rigid flat.
+    const double R = (scene.body.model == "hemisphere" && scene.stamp.shape == "plane") ?
+                       scene.body.fe.hemisphere_radius :
+                       stamp->hertz_radius();
 
     std::unique_ptr<HistoryWriter> history;
     if (root)
@@ -312,7 +316,7 @@ namespace dualcontact
         if (R > 0)
           out << "   Hertz " << std::setw(12) << fixed(hertz.contact_radius);
         out << "\n";
-        if (R > 0 && scene.stamp.shape == "sphere")
+        if (R > 0 && scene.stamp.shape == "sphere" && scene.body.model == "half-space")
           out << "  (Hertz is the paraboloid approximation of the sphere)\n";
       }
     if (scene.output.print_timings)

@@ -128,6 +128,14 @@ namespace dualcontact
       const double a;
     };
 
+    /** A rigid flat: the plane x3 = delta. */
+    class Plane : public Stamp
+    {
+    public:
+      double       height(const Point<2> &) const override { return 0.; }
+      Tensor<1, 2> height_gradient(const Point<2> &) const override { return Tensor<1, 2>(); }
+    };
+
     class ExpressionStamp : public Stamp
     {
     public:
@@ -165,6 +173,8 @@ namespace dualcontact
       return std::make_unique<Sphere>(parameters.radius);
     if (parameters.shape == "paraboloid")
       return std::make_unique<Paraboloid>(parameters.radius);
+    if (parameters.shape == "plane")
+      return std::make_unique<Plane>();
     if (parameters.shape == "flat punch")
       return std::make_unique<FlatPunch>(parameters.radius);
     return std::make_unique<ExpressionStamp>(parameters.profile, parameters.radius);

@@ -5,6 +5,7 @@ set(DUALCONTACT_UNIT_TESTS
   hertz_convergence
   contact_iteration
   fem_operators
+  elasticity_convergence
 )
 foreach(_test ${DUALCONTACT_UNIT_TESTS})
   add_executable(test_${_test} ${_test}.cc)
