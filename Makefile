@@ -4,7 +4,7 @@
 BUILD ?= build
 JOBS  ?= 2
 
-.PHONY: all setup build run test benchmark figures clean
+.PHONY: all setup build run test benchmark benchmark-fem verify figures clean
 
 all: run
 
@@ -23,6 +23,12 @@ test: build
 
 benchmark: build
 	/usr/bin/python3 tools/benchmark_halfspace.py $(BUILD)
+
+benchmark-fem: build
+	/usr/bin/python3 tools/benchmark_fem.py $(BUILD)
+
+verify: build
+	/usr/bin/python3 tools/verify_fem.py $(BUILD)
 
 figures: build
 	./tools/make_figures.sh $(BUILD)

@@ -17,6 +17,8 @@
 #include <Teuchos_ParameterList.hpp>
 
 #include <chrono>
+#include <iomanip>
+#include <sstream>
 
 namespace dualcontact
 {
@@ -473,12 +475,13 @@ namespace dualcontact
       }
     catch (const SolverControl::NoConvergence &e)
       {
-        throw LinearSolverFailure("the elastic solve (CG with AMG) did not converge in " +
-                                  std::to_string(e.last_step) + " iterations: residual " +
-                                  std::to_string(e.last_residual) + " against " +
-                                  std::to_string(control.tolerance()) +
-                                  " (raise Body/Finite element/Maximum linear iterations, "
-                                  "or use Linear solver = direct)");
+        std::ostringstream message;
+        message << std::setprecision(3) << "the elastic solve (CG with AMG) did not converge in "
+                << e.last_step << " iterations: residual " << e.last_residual << " against "
+                << control.tolerance()
+                << " (raise Body/Finite element/Maximum linear iterations, or use "
+                   "Linear solver = direct)";
+        throw LinearSolverFailure(message.str());
       }
     system.constraints.distribute(system.solution);
     last_solution.reinit(owned, relevant, comm);

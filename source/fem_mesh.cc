@@ -147,10 +147,14 @@ namespace dualcontact
     void refine_toward_stamp(Triangulation<dim> &tria, const FiniteElementParameters &fe)
     {
       tria.refine_global(fe.global_refinements);
+      // p4est refines what each rank flags on its own cells; a shared mesh
+      // must be flagged the same on every rank, so all its cells are looked at.
+      const bool distributed =
+        dynamic_cast<const parallel::distributed::Triangulation<dim> *>(&tria) != nullptr;
       for (unsigned int level = 0; level < fe.local_refinements; ++level)
         {
           for (const auto &cell : tria.active_cell_iterators())
-            if (cell->is_locally_owned() &&
+            if ((cell->is_locally_owned() || !distributed) &&
                 cell->center().norm() < fe.refinement_radius + 0.5 * cell->diameter())
               cell->set_refine_flag();
           tria.execute_coarsening_and_refinement();

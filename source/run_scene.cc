@@ -124,8 +124,6 @@ namespace dualcontact
 
     IterationSettings settings;
     settings.step = scene.solver.step_size;
-    if (scene.solver.step_size_meaning == "fraction of stable limit")
-      settings.step *= stable_step_limit(*problem);
     settings.stopping_rule     = scene.solver.stopping_rule;
     settings.tolerance         = scene.solver.tolerance;
     settings.max_iterations    = scene.solver.max_iterations;
@@ -135,9 +133,13 @@ namespace dualcontact
       ClosedForms::contact_modulus(scene.material.shear_modulus, scene.material.poisson_ratio);
     // Hertz applies with the radius of the curved partner: the stamp's, or
     // the body's when a hemisphere is pressed onto a rigid flat.
-    const double R = (scene.body.model == "hemisphere" && scene.stamp.shape == "plane") ?
-                       scene.body.fe.hemisphere_radius :
-                       stamp->hertz_radius();
+    // In plane strain the "area" is a length and Hertz's point contact does
+    // not apply: no comparison is printed.
+    const bool   plane_strain = scene.body.model != "half-space" && scene.body.fe.dimension == 2;
+    const double R = plane_strain ? 0. :
+                     (scene.body.model == "hemisphere" && scene.stamp.shape == "plane") ?
+                                    scene.body.fe.hemisphere_radius :
+                                    stamp->hertz_radius();
 
     std::unique_ptr<HistoryWriter> history;
     if (root)
@@ -186,8 +188,12 @@ namespace dualcontact
     IterationResult    result;
     ForceControlResult force_control;
     std::string        failure;
+    const auto         solve_start = std::chrono::steady_clock::now();
     try
       {
+        // The step-size estimate solves too: inside, so a failed solve is reported.
+        if (scene.solver.step_size_meaning == "fraction of stable limit")
+          settings.step *= stable_step_limit(*problem);
         if (scene.loading.mode == "force")
           {
             force_control = find_depth_for_force(scene.loading.force,
@@ -211,12 +217,21 @@ namespace dualcontact
         result.stop_reason = std::string("linear solver failed: ") + e.what();
       }
 
+    const double contact_solve_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
+
     // --- Results ------------------------------------------------------------
-    const SurfaceState   &state = problem->state();
+    // A solve can fail before the first state exists: report zeros then.
+    SurfaceState state = problem->state();
+    if (state.pressure.size() != body.n_points())
+      for (auto *v : {&state.pressure, &state.displacement, &state.contact})
+        v->reinit(body.n_points());
     ContactMeasures       m     = measure(state, constraint, body.point_areas(),
                                           engine->symmetry_factor());
     m.centre_pressure           = 0. - engine->at_centre(state.pressure);
-    const double          contact_radius = std::sqrt(m.contact_area / M_PI);
+    // The radius of the circle with the contact's area; in 2d the half-width.
+    const double contact_radius =
+      plane_strain ? 0.5 * m.contact_area : std::sqrt(m.contact_area / M_PI);
     const double          wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -247,6 +262,7 @@ namespace dualcontact
     engine->add_to_summary(summary);
     summary.add("peak_memory_mb", peak_memory_mb());
     summary.add("wall_seconds", wall);
+    summary.add("contact_solve_seconds", contact_solve_seconds);
     summary.add("mpi_ranks", long(dealii::Utilities::MPI::n_mpi_processes(comm)));
 
     const bool hertzian = (R > 0 && m.contact_area > 0);
@@ -285,7 +301,7 @@ namespace dualcontact
         columns.emplace_back("hertz_pressure", hp);
         columns.emplace_back("hertz_u_z", hu);
       }
-    if (scene.output.write_vtu && (engine->name() == "fem" || root))
+    if (scene.output.write_vtu && failure.empty() && (engine->name() == "fem" || root))
       engine->write_fields(dir, state, constraint);
     if (root)
       {
@@ -302,7 +318,9 @@ namespace dualcontact
         << "  " << (result.converged ? "converged" : "NOT converged") << " after "
         << (next_iteration > 0 ? next_iteration - 1 : 0) << " iterations ("
         << result.stop_reason << "), step rho = " << fixed(settings.step, 4) << "\n";
-    if (m.contact_area == 0)
+    if (!failure.empty())
+      ;
+    else if (m.contact_area == 0)
       out << "  the stamp does not touch the surface: no contact, zero force\n";
     else
       {
@@ -312,7 +330,8 @@ namespace dualcontact
         out << "\n  max pressure   " << std::setw(12) << fixed(m.max_pressure);
         if (R > 0)
           out << "   Hertz " << std::setw(12) << fixed(hertz.max_pressure);
-        out << "\n  contact radius " << std::setw(12) << fixed(contact_radius);
+        out << (plane_strain ? "\n  half-width     " : "\n  contact radius ") << std::setw(12)
+            << fixed(contact_radius);
         if (R > 0)
           out << "   Hertz " << std::setw(12) << fixed(hertz.contact_radius);
         out << "\n";

@@ -147,3 +147,53 @@ add_cli_test(bad_option 2 "unknown option '--bogus'" COMMAND ${DC} --bogus ${DEF
 add_cli_test(bad_input_two_ranks 2 "unknown_entry.prm:3: entry 'Material/Poison ratio' is unknown"
   COMMAND ${MPIEXEC_PROGRAM} -np 2 ${DC} ${IN}/unknown_entry.prm
   FORBID "is unknown[^\n]*\n[^\n]*is unknown")
+
+# ---------------------------------------------------------------------------
+# Finite-element bodies.
+set(BALL_BLOCK ${SCENES}/ball_block.prm)
+add_cli_test(fem_outputs 0 "block \\(3d\\), Q1"
+  COMMAND ${DC} --output ${OUT}/fem_outputs ${BALL_BLOCK}
+  FILES ${OUT}/fem_outputs/volume_00.pvtu ${OUT}/fem_outputs/summary.json
+        ${OUT}/fem_outputs/profile_final.csv)
+# Primal and dual FEM iterations solve the same discrete problem.
+foreach(algorithm primal dual)
+  add_cli_test(fem_${algorithm} 0 "converged after"
+    COMMAND ${DC} --set Contact/Algorithm=${algorithm} --set Solver/Tolerance=1e-10
+            --set "Output/Write VTU=false" --output ${OUT}/fem_${algorithm} ${BALL_BLOCK})
+endforeach()
+add_test(NAME fem_primal_equals_dual COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.py
+  --physics-only --tolerance 1e-6 ${OUT}/fem_primal/summary.json ${OUT}/fem_dual/summary.json)
+set_tests_properties(fem_primal_equals_dual PROPERTIES DEPENDS "fem_primal;fem_dual")
+# 1 against 2 ranks: p4est for the block, METIS for the imported mesh.
+foreach(scene ball_block gmsh_plate)
+  add_cli_test(fem_ranks_1_${scene} 0 "converged after"
+    COMMAND ${MPIEXEC_PROGRAM} -np 1 ${DC} --set Solver/Tolerance=1e-9 --set "Output/Write VTU=false"
+            --output ${OUT}/fem_ranks_1_${scene} ${SCENES}/${scene}.prm)
+  add_cli_test(fem_ranks_2_${scene} 0 "converged after"
+    COMMAND ${MPIEXEC_PROGRAM} -np 2 ${DC} --set Solver/Tolerance=1e-9
+            --output ${OUT}/fem_ranks_2_${scene} ${SCENES}/${scene}.prm
+    FILES ${OUT}/fem_ranks_2_${scene}/volume_00.1.vtu
+    CHECK ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.py --physics-only --tolerance 1e-6
+          ${OUT}/fem_ranks_1_${scene}/summary.json ${OUT}/fem_ranks_2_${scene}/summary.json)
+  set_tests_properties(fem_ranks_2_${scene} PROPERTIES DEPENDS fem_ranks_1_${scene})
+endforeach()
+
+# Bad input for finite bodies.
+add_cli_test(bad_missing_mesh 2 "gmsh_missing_mesh.prm:5: entry 'Body/Finite element/Gmsh/Mesh file': cannot open the mesh file"
+  COMMAND ${DC} ${IN}/gmsh_missing_mesh.prm)
+add_cli_test(bad_malformed_mesh 2 "gmsh_malformed_mesh.prm:5: entry 'Body/Finite element/Gmsh/Mesh file': '[^']*malformed.msh' is not a readable 3d gmsh mesh"
+  COMMAND ${DC} ${IN}/gmsh_malformed_mesh.prm)
+add_cli_test(bad_boundary_id 2 "gmsh_wrong_boundary_id.prm:8: entry 'Body/Finite element/Gmsh/Contact boundary id': the mesh '[^']*' has no boundary with id 7"
+  COMMAND ${DC} ${IN}/gmsh_wrong_boundary_id.prm)
+add_cli_test(bad_stamp_cannot_touch 2 "the stamp cannot touch the contact surface"
+  COMMAND ${DC} --set Loading/Depth=-1 ${BALL_BLOCK})
+add_cli_test(bad_fem_incompressible 2 "fem_incompressible.prm:5: entry 'Material/Poisson ratio': must be < 0.5 for a finite-element body"
+  COMMAND ${DC} ${IN}/fem_incompressible.prm)
+add_cli_test(linear_solver_fails 5 "linear solver failed: the elastic solve \\(CG with AMG\\) did not converge"
+  COMMAND ${DC} --set "Body/Finite element/Maximum linear iterations=1" --output ${OUT}/linear_solver_fails ${BALL_BLOCK}
+  FILES ${OUT}/linear_solver_fails/history.csv)
+add_cli_test(linear_solver_fails_two_ranks 5 "linear solver failed"
+  COMMAND ${MPIEXEC_PROGRAM} -np 2 ${DC} --set "Body/Finite element/Maximum linear iterations=1"
+          --output ${OUT}/linear_solver_fails_two_ranks ${BALL_BLOCK})
+add_cli_test(bad_mesh_two_ranks 2 "cannot open the mesh file"
+  COMMAND ${MPIEXEC_PROGRAM} -np 2 ${DC} ${IN}/gmsh_missing_mesh.prm)

@@ -1,14 +1,24 @@
 #!/usr/bin/python3
-"""Compare the physics in two summary.json files: equal to a relative
-tolerance (results must not depend on the number of MPI ranks)."""
+"""Compare two summary.json files: equal to a relative tolerance (results
+must not depend on the number of MPI ranks, nor on primal against dual)."""
+import argparse
 import json
 import sys
 
-KEYS = ["converged", "iterations", "total_force", "max_pressure",
-        "centre_pressure", "contact_area", "depth"]
+parser = argparse.ArgumentParser(description=__doc__)
+parser.add_argument("first")
+parser.add_argument("second")
+parser.add_argument("--tolerance", type=float, default=1e-9)
+parser.add_argument("--physics-only", action="store_true",
+                    help="compare the contact answer only, not the iteration count "
+                         "(primal against dual)")
+args = parser.parse_args()
+KEYS = ["converged", "total_force", "max_pressure", "centre_pressure", "contact_area", "depth"]
+if not args.physics_only:
+    KEYS.insert(1, "iterations")
 
-a, b = (json.load(open(f)) for f in sys.argv[1:3])
-tolerance = float(sys.argv[3]) if len(sys.argv) > 3 else 1e-9
+a, b = (json.load(open(f)) for f in (args.first, args.second))
+tolerance = args.tolerance
 bad = []
 for key in KEYS:
     x, y = a[key], b[key]

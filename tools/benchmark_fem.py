@@ -1,0 +1,139 @@
+#!/usr/bin/python3
+"""Speed/accuracy of the FEM dual algorithm: a rigid paraboloid (R = 1)
+pressed delta = 0.05 into a block (quarter model, width 4, height 2, fixed
+base; mu = 1, nu = 0.3), swept over global refinement x degree x contact
+tolerance, plus a block-size series at a fixed surface resolution.
+
+  benchmark_fem.py [BUILD_DIR] [--quick]
+
+For each run: dofs, contact nodes, Uzawa iterations, elastic solves, wall
+time, peak memory, the ratio (whole contact solve) / (one cold elastic solve
+on the same mesh), and the total-force error against Hertz and against the
+finest run. Writes doc/benchmark_fem.md and doc/figures/benchmark_fem.png.
+"""
+import argparse
+import json
+import os
+import subprocess
+import tempfile
+
+TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCENE = os.path.join(TOP, "prm", "ball_block.prm")
+
+
+def run(build, settings, ranks=1):
+    out = tempfile.mkdtemp()
+    cmd = [os.path.join(build, "dualcontact"), "--output", out,
+           "--set", "Stamp/Shape=paraboloid", "--set", "Output/Write VTU=false",
+           "--set", "Output/Profile iterations=1"]
+    for k, v in settings.items():
+        cmd += ["--set", f"{k}={v}"]
+    cmd.append(SCENE)
+    if ranks > 1:
+        cmd = ["mpirun", "-np", str(ranks), "--oversubscribe"] + cmd
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    with open(os.path.join(out, "summary.json")) as f:
+        return json.load(f)
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("build", nargs="?", default=os.path.join(TOP, "build"))
+    parser.add_argument("--quick", action="store_true", help="the two smallest meshes only")
+    args = parser.parse_args()
+    fe = "Body/Finite element/"
+
+    configurations = []
+    refinements = [2, 3] if args.quick else [2, 3, 4, 5]
+    for degree in (1, 2):
+        for g in refinements:
+            if degree == 2 and g > 4:
+                continue
+            for eps in ("1e-4", "1e-6"):
+                configurations.append(({fe + "Global refinements": g, fe + "Degree": degree,
+                                        "Solver/Tolerance": eps},
+                                       f"Q{degree}, global {g}, eps {eps}"))
+    # Block size at a fixed surface resolution (h = 1/8, 1/32 near the stamp).
+    sizes = [] if args.quick else [(2, 3), (4, 4), (8, 5)]
+    for width, g in sizes:
+        configurations.append(({fe + "Block/Width": width, fe + "Block/Height": width / 2,
+                                fe + "Global refinements": g, "Solver/Tolerance": "1e-6"},
+                               f"block {width} x {width} x {width / 2:g}, Q1, global {g}"))
+
+    results = []
+    for settings, label in configurations:
+        s = run(args.build, settings)
+        results.append((label, settings, s))
+        print(f"{label:38s} dofs {s['dofs']:7d}  its {s['iterations']:4d}  "
+              f"{s['wall_seconds']:7.1f} s  force {s['total_force']:.6f}  "
+              f"err {s['error_total_force']:+.3e}", flush=True)
+
+    sweep = [r for r in results if "block" not in r[0]]
+    finest = max(sweep, key=lambda r: (r[2]["dofs"], -float(r[1]["Solver/Tolerance"])))
+    f_ref = finest[2]["total_force"]
+
+    rows = []
+    for label, _, s in results:
+        ratio = s["contact_solve_seconds"] / max(s["first_solve_seconds"], 1e-12)
+        rows.append(f"| {label} | {s['dofs']} | {s['contact_nodes']} | {s['iterations']} "
+                    f"| {s['elastic_solves']} | {s['wall_seconds']:.1f} | {s['peak_memory_mb']:.0f} "
+                    f"| {ratio:.0f} | {s['total_force']:.6f} | {s['error_total_force']:+.2e} "
+                    f"| {s['total_force'] / f_ref - 1:+.2e} |")
+
+    # Where the time goes, from the finest run.
+    fs = finest[2]
+    breakdown = (f"In the finest run ({finest[0]}, {fs['dofs']} dofs) the elastic solves "
+                 f"took {fs['solve_seconds']:.1f} s of {fs['wall_seconds']:.1f} s "
+                 f"({100 * fs['solve_seconds'] / fs['wall_seconds']:.0f} %), assembling the "
+                 f"matrices and the AMG {fs['assembly_seconds']:.1f} s, mesh and dof setup "
+                 f"{fs['setup_seconds']:.1f} s; {fs['linear_iterations']} CG iterations in "
+                 f"{fs['elastic_solves']} solves.")
+
+    text = "\n".join([
+        "# FEM dual algorithm: speed and accuracy",
+        "",
+        "Made by `tools/benchmark_fem.py` (`make benchmark-fem`), one process per row, "
+        "one MPI rank. Scene: `prm/ball_block.prm` with a paraboloid stamp (R = 1, "
+        "delta = 0.05, Hertz a = 0.224, P = 0.0426), quarter model of a block 4 x 4 x 2 "
+        "fixed at its base, 2 local refinements within r = 0.4. 'ratio' is the whole "
+        "contact solve (step estimate and iterations) over the first, cold elastic solve "
+        "on the same mesh. 'err Hertz' is the total force against Hertz's half-space "
+        "value; 'err finest' against the finest run of the sweep "
+        f"({finest[0]}).",
+        "",
+        "| run | dofs | contact nodes | iterations | solves | wall s | peak MB | ratio "
+        "| total force | err Hertz | err finest |",
+        "|" + "---|" * 11,
+        *rows,
+        "",
+        breakdown,
+        ""])
+    with open(os.path.join(TOP, "doc", "benchmark_fem.md"), "w") as f:
+        f.write(text)
+
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for degree in (1, 2):
+            for eps, marker in (("1e-4", "o"), ("1e-6", "s")):
+                pts = [(r[2]["wall_seconds"], abs(r[2]["total_force"] / f_ref - 1))
+                       for r in sweep if r[1][fe + "Degree"] == degree
+                       and r[1]["Solver/Tolerance"] == eps and r is not finest]
+                if pts:
+                    ax.loglog(*zip(*pts), marker=marker, label=f"Q{degree}, eps {eps}")
+        ax.set_xlabel("wall time [s]")
+        ax.set_ylabel("|force / finest - 1|")
+        ax.legend()
+        ax.set_title("FEM dual: error against time")
+        fig.tight_layout()
+        os.makedirs(os.path.join(TOP, "doc", "figures"), exist_ok=True)
+        fig.savefig(os.path.join(TOP, "doc", "figures", "benchmark_fem.png"), dpi=120)
+    except ImportError:
+        pass
+    print("written to doc/benchmark_fem.md")
+
+
+if __name__ == "__main__":
+    main()
