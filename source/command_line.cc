@@ -88,16 +88,8 @@ namespace dualcontact
     std::pair<std::vector<std::string>, std::string>
     split_path(const std::string &path)
     {
-      std::vector<std::string> parts;
-      for (std::size_t start = 0;;)
-        {
-          const auto slash = path.find('/', start);
-          parts.push_back(path.substr(start, slash - start));
-          if (slash == std::string::npos)
-            break;
-          start = slash + 1;
-        }
-      const std::string entry = parts.back();
+      std::vector<std::string> parts = split_entry_path(path);
+      const std::string        entry = parts.back();
       parts.pop_back();
       return {parts, entry};
     }

@@ -38,6 +38,20 @@ namespace dualcontact
     }
   } // namespace
 
+  std::vector<std::string> split_entry_path(const std::string &path)
+  {
+    std::vector<std::string> parts;
+    for (std::size_t start = 0;;)
+      {
+        const auto slash = path.find('/', start);
+        parts.push_back(path.substr(start, slash - start));
+        if (slash == std::string::npos)
+          break;
+        start = slash + 1;
+      }
+    return parts;
+  }
+
   std::string subsection_path_at(const std::string &file, const unsigned int line)
   {
     std::ifstream            in(file);
@@ -61,15 +75,7 @@ namespace dualcontact
   std::string locate_entry(const std::string &file,
                            const std::string &entry_path)
   {
-    std::vector<std::string> wanted;
-    for (std::size_t start = 0;;)
-      {
-        const auto slash = entry_path.find('/', start);
-        wanted.push_back(entry_path.substr(start, slash - start));
-        if (slash == std::string::npos)
-          break;
-        start = slash + 1;
-      }
+    const std::vector<std::string> wanted = split_entry_path(entry_path);
 
     std::ifstream            in(file);
     std::vector<std::string> current;

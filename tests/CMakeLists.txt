@@ -197,3 +197,7 @@ add_cli_test(linear_solver_fails_two_ranks 5 "linear solver failed"
           --output ${OUT}/linear_solver_fails_two_ranks ${BALL_BLOCK})
 add_cli_test(bad_mesh_two_ranks 2 "cannot open the mesh file"
   COMMAND ${MPIEXEC_PROGRAM} -np 2 ${DC} ${IN}/gmsh_missing_mesh.prm)
+# The linearized condition on a curved S_c (the hemisphere on a flat).
+add_cli_test(fem_linearized_hemisphere 0 "linearized condition.*\n.*converged after"
+  COMMAND ${DC} --set "Contact/Non-penetration condition=linearized" --set "Output/Write VTU=false"
+          --output ${OUT}/fem_linearized_hemisphere ${SCENES}/hemisphere_on_flat.prm)

@@ -12,28 +12,16 @@ on the same mesh), and the total-force error against Hertz and against the
 finest run. Writes doc/benchmark_fem.md and doc/figures/benchmark_fem.png.
 """
 import argparse
-import json
 import os
-import subprocess
-import tempfile
+
+import dualcontact_runs
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SCENE = os.path.join(TOP, "prm", "ball_block.prm")
 
 
-def run(build, settings, ranks=1):
-    out = tempfile.mkdtemp()
-    cmd = [os.path.join(build, "dualcontact"), "--output", out,
-           "--set", "Stamp/Shape=paraboloid", "--set", "Output/Write VTU=false",
-           "--set", "Output/Profile iterations=1"]
-    for k, v in settings.items():
-        cmd += ["--set", f"{k}={v}"]
-    cmd.append(SCENE)
-    if ranks > 1:
-        cmd = ["mpirun", "-np", str(ranks), "--oversubscribe"] + cmd
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-    with open(os.path.join(out, "summary.json")) as f:
-        return json.load(f)
+def run(build, settings):
+    return dualcontact_runs.run(build, "ball_block.prm", {
+        "Stamp/Shape": "paraboloid", "Output/Profile iterations": 1, **settings})
 
 
 def main():
@@ -53,6 +41,11 @@ def main():
                 configurations.append(({fe + "Global refinements": g, fe + "Degree": degree,
                                         "Solver/Tolerance": eps},
                                        f"Q{degree}, global {g}, eps {eps}"))
+    # The largest mesh: one more local level around the contact.
+    if not args.quick:
+        configurations.append(({fe + "Global refinements": 5, fe + "Local refinements": 3,
+                                "Solver/Tolerance": "1e-6"},
+                               "Q1, global 5 + 3 local, eps 1e-6"))
     # Block size at a fixed surface resolution (h = 1/8, 1/32 near the stamp).
     sizes = [] if args.quick else [(2, 3), (4, 4), (8, 5)]
     for width, g in sizes:

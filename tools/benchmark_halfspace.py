@@ -9,27 +9,20 @@ Prints a table and writes it to doc/benchmark_halfspace.md. Each M is its own
 process, so the peak memory column is that run's alone.
 """
 import argparse
-import json
 import os
 import platform
-import subprocess
-import tempfile
+
+import dualcontact_runs
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def run(build, m, application):
-    out = tempfile.mkdtemp()
-    cmd = [os.path.join(build, "dualcontact"), "--output", out,
-           "--set", "Stamp/Shape=paraboloid",
-           "--set", f"Body/Half-space/Grid cells per side={m}",
-           "--set", f"Body/Half-space/Influence matrix application={application}",
-           "--set", "Output/Write VTU=false",
-           "--set", "Output/Profile iterations=1",
-           os.path.join(TOP, "prm", "ball_halfspace.prm")]
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-    with open(os.path.join(out, "summary.json")) as f:
-        return json.load(f)
+    return dualcontact_runs.run(build, "ball_halfspace.prm", {
+        "Stamp/Shape": "paraboloid",
+        "Body/Half-space/Grid cells per side": m,
+        "Body/Half-space/Influence matrix application": application,
+        "Output/Profile iterations": 1})
 
 
 def main():

@@ -11,12 +11,10 @@ from these runs) and the plots doc/figures/verification_*.png:
     rigid foundation, an elastic hemisphere on a rigid flat (curved S_c),
     and the imported gmsh plate with a hole.
 """
-import csv
-import json
 import os
-import subprocess
 import sys
-import tempfile
+
+import dualcontact_runs
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = sys.argv[1] if len(sys.argv) > 1 else os.path.join(TOP, "build")
@@ -24,17 +22,9 @@ FE = "Body/Finite element/"
 
 
 def run(scene, *settings):
-    out = tempfile.mkdtemp()
-    cmd = [os.path.join(BUILD, "dualcontact"), "--output", out, "--set", "Output/Write VTU=false"]
-    for s in settings:
-        cmd += ["--set", s]
-    cmd.append(os.path.join(TOP, "prm", scene))
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-    with open(os.path.join(out, "summary.json")) as f:
-        summary = json.load(f)
-    with open(os.path.join(out, "profile_final.csv")) as f:
-        profile = list(csv.DictReader(f))
-    return summary, profile
+    """prm/SCENE with "Entry=value" overrides: (summary, final profile)."""
+    overrides = dict(item.split("=", 1) for item in settings)
+    return dualcontact_runs.run(BUILD, scene, overrides, profile=True)
 
 
 def halfspace(stamp, radius, depth, side, cells):
@@ -91,10 +81,11 @@ def main():
         f"FEM dual and primal agree to {abs(dual['total_force'] / primal['total_force'] - 1):.1e} "
         "in force: they solve the same discrete problem (the two surface maps are exact "
         "inverses, tests/fem_operators.cc). The FEM block is stiffer than the half-space: "
-        "it is finite and fixed at a depth of 9 contact radii, and its mesh is coarser "
-        "than the half-space grid (h = 1/64 at the surface against 1/128). The "
-        "benchmark's block-size series shows the force falling towards the half-space "
-        "value as the block grows.",
+        "it is finite and fixed at a depth of 9 contact radii. Its mesh (h = 1/32 near "
+        "the contact: 2 / 2^4, halved twice) is coarser than the half-space grid "
+        "(1/128), but the mesh error is the smaller part: the benchmark's refinement "
+        "series moves the force by well under 1 %, while its block-size series shows "
+        "the force falling towards the half-space value as the block grows.",
         "",
         "![pressure along the diameter](figures/verification_ball_block.png)",
         "",

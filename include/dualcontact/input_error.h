@@ -9,6 +9,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace dualcontact
 {
@@ -40,6 +41,9 @@ namespace dualcontact
    */
   std::string locate_entry(const std::string &file,
                            const std::string &entry_path);
+
+  /** @brief "A/B/Entry" as {"A", "B", "Entry"}. */
+  std::vector<std::string> split_entry_path(const std::string &path);
 
   /** @brief The subsections open just before line @p line of @p file, as "A/B". */
   std::string subsection_path_at(const std::string &file, unsigned int line);
