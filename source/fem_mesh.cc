@@ -90,6 +90,30 @@ namespace dualcontact
     }
 
 
+    /** A solid circular cylinder standing on the axis, S_c its end x3 = 0. */
+    void make_cylinder(Triangulation<3> &tria, const double radius, const double length)
+    {
+      GridGenerator::cylinder(tria, radius, length / 2);
+      // deal.II's axis is x1 with ends x1 = -+length/2 (ids 1, 2); turn it
+      // onto x3 with the end face id 1 at x3 = 0 (a rotation).
+      GridTools::transform(
+        [&](const Point<3> &p) { return Point<3>(-p[2], p[1], p[0] + length / 2); }, tria);
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary())
+            {
+              const double z = face->center()[2];
+              face->set_boundary_id(std::abs(z) < 1e-10 * length ? BoundaryId::contact :
+                                    std::abs(z - length) < 1e-10 * length ? BoundaryId::fixed :
+                                                                             BoundaryId::free);
+            }
+    }
+    template <int dim>
+    void make_cylinder(Triangulation<dim> &, double, double)
+    {
+      throw std::logic_error("the cylinder is a 3d body");
+    }
+
     template <int dim>
     void read_gmsh(Triangulation<dim> &tria, const FiniteElementParameters &fe,
                    const std::string &scene_file, const EntryLocator &locate)
@@ -185,6 +209,8 @@ namespace dualcontact
         Triangulation<dim> coarse;
         if (body.model == "block")
           make_block(coarse, fe);
+        else if (body.model == "cylinder")
+          make_cylinder(coarse, fe.cylinder_radius, fe.cylinder_length);
         else
           make_hemisphere(coarse, fe.hemisphere_radius);
         auto distributed = std::make_unique<parallel::distributed::Triangulation<dim>>(
@@ -196,6 +222,9 @@ namespace dualcontact
             centre[dim - 1] = fe.hemisphere_radius;
             distributed->set_manifold(0, SphericalManifold<dim>(centre));
           }
+        if constexpr (dim == 3)
+          if (body.model == "cylinder")
+            distributed->set_manifold(0, CylindricalManifold<3>(2));
         tria = std::move(distributed);
       }
     refine_toward_stamp(*tria, fe);

@@ -31,13 +31,15 @@ namespace dualcontact
   void BodyParameters::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("Body");
-    prm.declare_entry("Model", "half-space", Selection("half-space|block|hemisphere|gmsh"),
+    prm.declare_entry("Model", "half-space", Selection("half-space|block|cylinder|hemisphere|gmsh"),
                       "The elastic body. half-space: x3 > 0 with its known "
                       "Green's function (Boussinesq-Cerruti) on a square grid. "
                       "The others are meshed with finite elements: block: "
                       "|x1|, |x2| <= width/2, 0 <= x3 <= height, S_c the face "
                       "x3 = 0, fixed at x3 = height (a thin block is a layer "
-                      "on a rigid foundation); hemisphere: a solid half ball "
+                      "on a rigid foundation); cylinder: a solid circular "
+                      "cylinder on the x3 axis, S_c its end x3 = 0, fixed at "
+                      "the other end (3d); hemisphere: a solid half ball "
                       "of radius R with its pole at the origin and its curved "
                       "side, S_c, towards the stamp, fixed on its flat face; "
                       "gmsh: a mesh file with physical tags as boundary ids.");
@@ -96,6 +98,10 @@ namespace dualcontact
     prm.enter_subsection("Hemisphere");
     prm.declare_entry("Radius", "1", Double(0, max_double), "[L] Radius of the half ball.");
     prm.leave_subsection();
+    prm.enter_subsection("Cylinder");
+    prm.declare_entry("Radius", "1.5", Double(0, max_double), "[L] Radius of the cylinder.");
+    prm.declare_entry("Length", "2", Double(0, max_double), "[L] Its length along x3.");
+    prm.leave_subsection();
     prm.enter_subsection("Gmsh");
     prm.declare_entry("Mesh file", "", Anything(),
                       "A gmsh .msh file (format 2 or 4), relative to the scene "
@@ -136,6 +142,10 @@ namespace dualcontact
     prm.leave_subsection();
     prm.enter_subsection("Hemisphere");
     fe.hemisphere_radius = prm.get_double("Radius");
+    prm.leave_subsection();
+    prm.enter_subsection("Cylinder");
+    fe.cylinder_radius = prm.get_double("Radius");
+    fe.cylinder_length = prm.get_double("Length");
     prm.leave_subsection();
     prm.enter_subsection("Gmsh");
     fe.mesh_file           = prm.get("Mesh file");
@@ -369,6 +379,8 @@ namespace dualcontact
                 "Body/Finite element/Block/Width", "block sides must be > 0");
         require(body.fe.symmetry == "none" || body.model == "block", locate,
                 "Body/Finite element/Symmetry", "symmetry planes are available for the block only");
+        require(body.model != "cylinder" || body.fe.dimension == 3, locate,
+                "Body/Finite element/Dimension", "the cylinder is a 3d body");
         require(body.model != "gmsh" || !body.fe.mesh_file.empty(), locate,
                 "Body/Finite element/Gmsh/Mesh file", "a gmsh body needs a mesh file");
       }

@@ -12,6 +12,7 @@ on the same mesh), and the total-force error against Hertz and against the
 finest run. Writes doc/benchmark_fem.md and doc/figures/benchmark_fem.png.
 """
 import argparse
+import json
 import os
 
 import dualcontact_runs
@@ -28,6 +29,7 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("build", nargs="?", default=os.path.join(TOP, "build"))
     parser.add_argument("--quick", action="store_true", help="the two smallest meshes only")
+    parser.add_argument("--cache", help="JSON file of finished runs, read and extended")
     args = parser.parse_args()
     fe = "Body/Finite element/"
 
@@ -38,6 +40,10 @@ def main():
             if degree == 2 and g > 4:
                 continue
             for eps in ("1e-4", "1e-6"):
+                # Q2 on global 4 (159k dofs) takes 8 minutes at eps 1e-4 here;
+                # its eps 1e-6 run (about twice that) is left out.
+                if degree == 2 and g == 4 and eps == "1e-6":
+                    continue
                 configurations.append(({fe + "Global refinements": g, fe + "Degree": degree,
                                         "Solver/Tolerance": eps},
                                        f"Q{degree}, global {g}, eps {eps}"))
@@ -53,9 +59,19 @@ def main():
                                 fe + "Global refinements": g, "Solver/Tolerance": "1e-6"},
                                f"block {width} x {width} x {width / 2:g}, Q1, global {g}"))
 
+    # --cache keeps each run's summary under its label, so an interrupted
+    # sweep resumes where it stopped.
+    cache = {}
+    if args.cache and os.path.exists(args.cache):
+        with open(args.cache) as f:
+            cache = json.load(f)
     results = []
     for settings, label in configurations:
-        s = run(args.build, settings)
+        s = cache.get(label) or run(args.build, settings)
+        cache[label] = s
+        if args.cache:
+            with open(args.cache, "w") as f:
+                json.dump(cache, f, indent=1)
         results.append((label, settings, s))
         print(f"{label:38s} dofs {s['dofs']:7d}  its {s['iterations']:4d}  "
               f"{s['wall_seconds']:7.1f} s  force {s['total_force']:.6f}  "

@@ -34,6 +34,8 @@ namespace dualcontact
     double      block_width; ///< [L] side of the block (x1, x2)
     double      block_height; ///< [L] thickness along x3
     double      hemisphere_radius; ///< [L]
+    double      cylinder_radius; ///< [L]
+    double      cylinder_length; ///< [L] along x3
     std::string mesh_file; ///< gmsh .msh
     unsigned int contact_boundary_id, fixed_boundary_id;
   };
@@ -41,7 +43,7 @@ namespace dualcontact
   /** @brief Which elastic body, and how it is discretised. */
   struct BodyParameters
   {
-    /** half-space | block | hemisphere | gmsh */
+    /** half-space | block | cylinder | hemisphere | gmsh */
     std::string model;
     FiniteElementParameters fe;
     /** Side l of the square grid that encloses the greatest possible contact zone [L]. */
