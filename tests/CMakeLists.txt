@@ -74,7 +74,8 @@ foreach(algorithm primal dual)
             --output ${OUT}/ranks_2_${algorithm} ${DEFAULT_SCENE}
     CHECK ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.py
           ${OUT}/ranks_1_${algorithm}/summary.json ${OUT}/ranks_2_${algorithm}/summary.json)
-  set_tests_properties(ranks_2_${algorithm} PROPERTIES DEPENDS ranks_1_${algorithm})
+  set_tests_properties(ranks_1_${algorithm} PROPERTIES FIXTURES_SETUP ranks_${algorithm})
+  set_tests_properties(ranks_2_${algorithm} PROPERTIES FIXTURES_REQUIRED ranks_${algorithm})
 endforeach()
 
 # Command line.
@@ -163,7 +164,8 @@ foreach(algorithm primal dual)
 endforeach()
 add_test(NAME fem_primal_equals_dual COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.py
   --physics-only --tolerance 1e-6 ${OUT}/fem_primal/summary.json ${OUT}/fem_dual/summary.json)
-set_tests_properties(fem_primal_equals_dual PROPERTIES DEPENDS "fem_primal;fem_dual")
+set_tests_properties(fem_primal fem_dual PROPERTIES FIXTURES_SETUP fem_primal_dual)
+set_tests_properties(fem_primal_equals_dual PROPERTIES FIXTURES_REQUIRED fem_primal_dual)
 # 1 against 2 ranks: p4est for the block, METIS for the imported mesh.
 foreach(scene ball_block gmsh_plate)
   add_cli_test(fem_ranks_1_${scene} 0 "converged after"
@@ -175,7 +177,8 @@ foreach(scene ball_block gmsh_plate)
     FILES ${OUT}/fem_ranks_2_${scene}/volume_00.1.vtu
     CHECK ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.py --physics-only --tolerance 1e-6
           ${OUT}/fem_ranks_1_${scene}/summary.json ${OUT}/fem_ranks_2_${scene}/summary.json)
-  set_tests_properties(fem_ranks_2_${scene} PROPERTIES DEPENDS fem_ranks_1_${scene})
+  set_tests_properties(fem_ranks_1_${scene} PROPERTIES FIXTURES_SETUP fem_ranks_${scene})
+  set_tests_properties(fem_ranks_2_${scene} PROPERTIES FIXTURES_REQUIRED fem_ranks_${scene})
 endforeach()
 
 # Bad input for finite bodies.
@@ -201,3 +204,17 @@ add_cli_test(bad_mesh_two_ranks 2 "cannot open the mesh file"
 add_cli_test(fem_linearized_hemisphere 0 "linearized condition.*\n.*converged after"
   COMMAND ${DC} --set "Contact/Non-penetration condition=linearized" --set "Output/Write VTU=false"
           --output ${OUT}/fem_linearized_hemisphere ${SCENES}/hemisphere_on_flat.prm)
+
+# FEM against the half-space engine, same ball and depth. The band is the
+# block-size effect measured in doc/benchmark_fem.md: a 4 x 4 x 2 block fixed
+# at its base is stiffer than the half-space by +10.5 % (+5.2 % at width 8,
+# +23 % at width 2), while this scene's mesh is within 0.2 % of the finest
+# run; +-3.5 % covers the mesh, the iteration tolerance and the half-space
+# engine's own grid error (< 0.1 % at M = 64).
+add_cli_test(halfspace_for_ball_block 0 "converged after"
+  COMMAND ${DC} --set "Body/Half-space/Grid cells per side=64" --set Loading/Depth=0.05
+          --set Solver/Tolerance=1e-8 --output ${OUT}/halfspace_for_ball_block ${DEFAULT_SCENE})
+add_test(NAME fem_ball_block_vs_halfspace COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_force_ratio.py
+  ${OUT}/fem_outputs/summary.json ${OUT}/halfspace_for_ball_block/summary.json 0.07 0.14)
+set_tests_properties(fem_outputs halfspace_for_ball_block PROPERTIES FIXTURES_SETUP ball_block_runs)
+set_tests_properties(fem_ball_block_vs_halfspace PROPERTIES FIXTURES_REQUIRED ball_block_runs)

@@ -98,6 +98,37 @@ def main():
                  f"{fs['setup_seconds']:.1f} s; {fs['linear_iterations']} CG iterations in "
                  f"{fs['elastic_solves']} solves.")
 
+    blocks = [r for r in results if r[0].startswith("block")]
+    findings = []
+    if blocks:
+        findings.append(
+            "Block size at a fixed surface resolution: the force exceeds Hertz's "
+            "half-space value by " + ", ".join(
+                f"{r[2]['error_total_force']:+.1%} (width {r[1][fe + 'Block/Width']:g})"
+                for r in blocks) +
+            ": the excess roughly halves as the block doubles, so at width 4 the "
+            "finite block, not the mesh, dominates the difference from Hertz.")
+    q1 = sorted((r for r in sweep if r[1].get(fe + "Degree") == 1
+                 and r[1]["Solver/Tolerance"] == "1e-6"), key=lambda r: r[2]["dofs"])
+    if len(q1) > 1:
+        findings.append(
+            "Uzawa iterations at eps 1e-6 grow with the mesh, " +
+            " -> ".join(str(r[2]["iterations"]) for r in q1) + " for " +
+            " -> ".join(str(r[2]["dofs"]) for r in q1) + " dofs (Q1): the stable dual "
+            "step shrinks like h (REFERENCE.md 5), and so the ratio to one cold solve "
+            "grows, " + " -> ".join(
+                f"{r[2]['contact_solve_seconds'] / r[2]['first_solve_seconds']:.0f}" for r in q1) +
+            ".")
+    by_label = {r[0]: r[2] for r in sweep}
+    eps_effect = [abs(by_label[l]["total_force"] / by_label[l.replace("1e-4", "1e-6")]["total_force"] - 1)
+                  for l in by_label if l.endswith("1e-4") and l.replace("1e-4", "1e-6") in by_label]
+    its_ratio = [by_label[l]["iterations"] / by_label[l.replace("1e-4", "1e-6")]["iterations"]
+                 for l in by_label if l.endswith("1e-4") and l.replace("1e-4", "1e-6") in by_label]
+    if eps_effect:
+        findings.append(f"Stopping at eps 1e-4 instead of 1e-6 changes the force by up to "
+                        f"{max(eps_effect):.2%} on the same mesh, with "
+                        f"{min(its_ratio):.0%} to {max(its_ratio):.0%} of the iterations.")
+
     text = "\n".join([
         "# FEM dual algorithm: speed and accuracy",
         "",
@@ -106,7 +137,8 @@ def main():
         "delta = 0.05, Hertz a = 0.224, P = 0.0426), quarter model of a block 4 x 4 x 2 "
         "fixed at its base, 2 local refinements within r = 0.4. 'ratio' is the whole "
         "contact solve (step estimate and iterations) over the first, cold elastic solve "
-        "on the same mesh. 'err Hertz' is the total force against Hertz's half-space "
+        "on the same mesh (it counts the elastic solves of the step estimate and the "
+        "iteration). 'err Hertz' is the total force against Hertz's half-space "
         "value; 'err finest' against the finest run of the sweep "
         f"({finest[0]}).",
         "",
@@ -116,6 +148,15 @@ def main():
         *rows,
         "",
         breakdown,
+        "",
+        *[f + "\n" for f in findings],
+        "The raw summaries of these runs are in `benchmark_fem_runs.json` (written with "
+        "`--cache doc/benchmark_fem_runs.json`, which also lets an interrupted sweep "
+        "resume; this table's sweep was resumed once that way). The plot "
+        "`figures/benchmark_fem.png` shows the force error against the finest run "
+        "over wall time.",
+        "",
+        "![error against time](figures/benchmark_fem.png)",
         ""])
     with open(os.path.join(TOP, "doc", "benchmark_fem.md"), "w") as f:
         f.write(text)
@@ -128,7 +169,7 @@ def main():
         for degree in (1, 2):
             for eps, marker in (("1e-4", "o"), ("1e-6", "s")):
                 pts = [(r[2]["wall_seconds"], abs(r[2]["total_force"] / f_ref - 1))
-                       for r in sweep if r[1][fe + "Degree"] == degree
+                       for r in sweep if r[1].get(fe + "Degree", 1) == degree
                        and r[1]["Solver/Tolerance"] == eps and r is not finest]
                 if pts:
                     ax.loglog(*zip(*pts), marker=marker, label=f"Q{degree}, eps {eps}")

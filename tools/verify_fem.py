@@ -115,9 +115,14 @@ def main():
                      f"| {s['max_pressure']:.4f} | {s['hertz_max_pressure']:.4f} "
                      f"| {s['contact_radius']:.4f} | {s['hertz_contact_radius']:.4f} |")
     lines += ["",
-              "The hemisphere's answer approaches Hertz as its surface is refined (a "
-              "hemisphere of radius R is not a half-space either: it is fixed on its "
-              "flat face at a distance R from the contact).", ""]
+              "With one more level the contact radius moves from "
+              f"{hemi['contact_radius'] / hemi['hertz_contact_radius'] - 1:+.0%} to "
+              f"{hemi_fine['contact_radius'] / hemi_fine['hertz_contact_radius'] - 1:+.0%} "
+              "of Hertz's (it is read from the nodes in contact, so it converges with "
+              "the surface mesh), and the force settles "
+              f"{hemi_fine['total_force'] / hemi_fine['hertz_total_force'] - 1:+.0%} above "
+              "Hertz: a hemisphere fixed on its flat face, at a distance R from the "
+              "contact, is no half-space either.", ""]
     with open(os.path.join(TOP, "doc", "verification.md"), "w") as f:
         f.write("\n".join(lines))
 
