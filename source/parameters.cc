@@ -381,6 +381,9 @@ namespace dualcontact
                 "Body/Finite element/Symmetry", "symmetry planes are available for the block only");
         require(body.model != "cylinder" || body.fe.dimension == 3, locate,
                 "Body/Finite element/Dimension", "the cylinder is a 3d body");
+        require(body.model != "gmsh" || body.fe.contact_boundary_id != body.fe.fixed_boundary_id,
+                locate, "Body/Finite element/Gmsh/Fixed boundary id",
+                "must differ from the contact boundary id");
         require(body.model != "gmsh" || !body.fe.mesh_file.empty(), locate,
                 "Body/Finite element/Gmsh/Mesh file", "a gmsh body needs a mesh file");
       }

@@ -218,3 +218,22 @@ add_test(NAME fem_ball_block_vs_halfspace COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOU
   ${OUT}/fem_outputs/summary.json ${OUT}/halfspace_for_ball_block/summary.json 0.07 0.14)
 set_tests_properties(fem_outputs halfspace_for_ball_block PROPERTIES FIXTURES_SETUP ball_block_runs)
 set_tests_properties(fem_ball_block_vs_halfspace PROPERTIES FIXTURES_REQUIRED ball_block_runs)
+
+# The direct solver gives the answer of CG with AMG.
+add_cli_test(fem_direct_solver 0 "converged after"
+  COMMAND ${DC} --set "Body/Finite element/Linear solver=direct" --set Solver/Tolerance=1e-10
+          --set "Output/Write VTU=false" --output ${OUT}/fem_direct_solver ${BALL_BLOCK})
+set_tests_properties(fem_direct_solver PROPERTIES FIXTURES_SETUP fem_direct)
+add_test(NAME fem_direct_equals_amg COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.py
+  --physics-only --tolerance 1e-6 ${OUT}/fem_dual/summary.json ${OUT}/fem_direct_solver/summary.json)
+set_tests_properties(fem_direct_equals_amg PROPERTIES FIXTURES_REQUIRED "fem_direct;fem_primal_dual")
+
+# Curved S_c against Hertz with the body's radius: doc/verification.md finds
+# the hemisphere fixed on its flat face +7 % (2 local levels) and +8 % (3)
+# stiffer than Hertz's half-space; the band allows +-4 %.
+add_cli_test(fem_hemisphere_hertz 0 "converged after"
+  COMMAND ${DC} --set "Output/Write VTU=false" --output ${OUT}/fem_hemisphere_hertz ${SCENES}/hemisphere_on_flat.prm
+  CHECK ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_force_ratio.py ${OUT}/fem_hemisphere_hertz/summary.json hertz 0.03 0.11)
+
+add_cli_test(bad_same_boundary_ids 2 "gmsh_same_ids.prm:7: entry 'Body/Finite element/Gmsh/Fixed boundary id': must differ from the contact boundary id"
+  COMMAND ${DC} ${IN}/gmsh_same_ids.prm)
