@@ -1,6 +1,7 @@
 #include <dualcontact/elasticity.h>
 #include <dualcontact/fem_body.h>
 #include <dualcontact/input_error.h>
+#include <dualcontact/output_files.h>
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/utilities.h>
@@ -643,9 +644,15 @@ namespace dualcontact
         ghosted[f] = fields[f];
       }
 
-    // von Mises stress and sigma_33 at the cell centres.
-    Vector<float> von_mises(tria->n_active_cells()), sigma_33(tria->n_active_cells()),
-      subdomain(tria->n_active_cells());
+    // The stress tensor's components and the von Mises stress at the cell
+    // centres (cell data: the stress of Q1 is discontinuous anyway).
+    const unsigned int         n_cells = tria->n_active_cells();
+    std::vector<Vector<float>> sigma(dim * (dim + 1) / 2, Vector<float>(n_cells));
+    std::vector<std::string>   sigma_names;
+    for (unsigned i = 0; i < dim; ++i)
+      for (unsigned j = i; j < dim; ++j)
+        sigma_names.push_back("stress_" + std::to_string(i + 1) + std::to_string(j + 1));
+    Vector<float>        von_mises(n_cells), subdomain(n_cells);
     const QMidpoint<dim> midpoint;
     FEValues<dim>        fv(mapping, fe, midpoint, update_gradients);
     std::vector<Tensor<2, dim>> grad(1);
@@ -654,12 +661,16 @@ namespace dualcontact
         {
           fv.reinit(cell);
           fv[FEValuesExtractors::Vector(0)].get_function_gradients(last_solution, grad);
-          const SymmetricTensor<2, dim> sigma =
+          const SymmetricTensor<2, dim> s =
             stress(grad[0], scene.material.shear_modulus, scene.material.poisson_ratio);
-          const SymmetricTensor<2, dim> dev = deviator(sigma);
-          von_mises[cell->active_cell_index()] = std::sqrt(1.5 * (dev * dev));
-          sigma_33[cell->active_cell_index()]  = sigma[dim - 1][dim - 1];
-          subdomain[cell->active_cell_index()] = tria->locally_owned_subdomain();
+          const SymmetricTensor<2, dim> dev = deviator(s);
+          const unsigned                c   = cell->active_cell_index();
+          von_mises[c]                      = std::sqrt(1.5 * (dev * dev));
+          unsigned k                        = 0;
+          for (unsigned i = 0; i < dim; ++i)
+            for (unsigned j = i; j < dim; ++j)
+              sigma[k++][c] = s[i][j];
+          subdomain[c] = tria->locally_owned_subdomain();
         }
 
     DataOut<dim> data_out;
@@ -672,10 +683,23 @@ namespace dualcontact
     data_out.add_data_vector(scalar_dofs, ghosted[1], "gap");
     data_out.add_data_vector(scalar_dofs, ghosted[2], "contact_set");
     data_out.add_data_vector(von_mises, "von_mises");
-    data_out.add_data_vector(sigma_33, "stress_33");
+    for (unsigned k = 0; k < sigma.size(); ++k)
+      data_out.add_data_vector(sigma[k], sigma_names[k]);
     data_out.add_data_vector(subdomain, "subdomain");
     data_out.build_patches(mapping, fe.degree);
-    data_out.write_vtu_with_pvtu_record(directory + "/", "volume", 0, comm, 2);
+    // Each rank its piece, rank 0 the record; each file whole or not at all.
+    const unsigned    rank  = Utilities::MPI::this_mpi_process(comm);
+    const std::string piece = "volume_00." + std::to_string(rank) + ".vtu";
+    write_file_atomically(directory + "/" + piece,
+                          [&](std::ostream &out) { data_out.write_vtu(out); });
+    if (rank == 0)
+      {
+        std::vector<std::string> pieces;
+        for (unsigned r = 0; r < Utilities::MPI::n_mpi_processes(comm); ++r)
+          pieces.push_back("volume_00." + std::to_string(r) + ".vtu");
+        write_file_atomically(directory + "/volume_00.pvtu",
+                              [&](std::ostream &out) { data_out.write_pvtu_record(out, pieces); });
+      }
   }
 
   template class FemBody<2>;
