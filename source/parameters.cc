@@ -289,6 +289,14 @@ namespace dualcontact
     prm.declare_entry("Maximum iterations", "20000", Integer(1, 100000000),
                       "[-] Cap on the iterations; reaching it is reported as "
                       "not converged.");
+    prm.declare_entry("Scheme", "first order", Selection("first order|accelerated"),
+                      "first order: the paper's update, the simplest difference "
+                      "scheme for p' = P{Phi} (Section 3), stable for rho < "
+                      "2/lambda_max; accelerated: a second-order scheme, the "
+                      "projected step taken from an extrapolation of the last "
+                      "two (Nesterov momentum, restarted when a step goes "
+                      "uphill), stable for rho <= 1/lambda_max. 'fraction of "
+                      "stable limit' refers to the chosen scheme's limit.");
     prm.declare_entry("Divergence factor", "1e6", Double(1, max_double),
                       "[-] The run is declared divergent when the change "
                       "max |p^{N+1} - p^N| exceeds this factor times its first "
@@ -306,6 +314,7 @@ namespace dualcontact
     stopping_rule     = prm.get("Stopping rule");
     max_iterations    = prm.get_integer("Maximum iterations");
     divergence_factor = prm.get_double("Divergence factor");
+    scheme            = prm.get("Scheme");
     prm.leave_subsection();
   }
 

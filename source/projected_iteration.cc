@@ -40,11 +40,32 @@ namespace dualcontact
     double             first_change         = 0;
     unsigned int       unchanged_or_growing = 0;
     const unsigned int oscillation_window   = 25;
+    // The accelerated scheme (the paper's Section 3: a second-order
+    // "differential equation" for p, discretised) takes the projected step
+    // from an extrapolation x of the last two steps (Nesterov's momentum),
+    // dropping the momentum whenever a step goes uphill (O'Donoghue-Candes).
+    const bool     accelerated = settings.scheme == "accelerated";
+    Vector<double> step_point  = x, previous_step_point = x;
+    unsigned int   momentum_age = 0;
     for (unsigned int n = 1; n <= settings.max_iterations; ++n)
       {
         const Vector<double> &bound = problem.bound();
         for (unsigned int k = 0; k < x.size(); ++k)
-          x[k] = std::min(x[k] - settings.step * r[k], bound[k]);
+          step_point[k] = std::min(x[k] - settings.step * r[k], bound[k]);
+        if (accelerated)
+          {
+            double uphill = 0;
+            for (unsigned int k = 0; k < x.size(); ++k)
+              uphill += r[k] * (step_point[k] - previous_step_point[k]);
+            momentum_age = (uphill > 0 ? 1 : momentum_age + 1);
+            const double theta = (momentum_age - 1.) / (momentum_age + 2.);
+            for (unsigned int k = 0; k < x.size(); ++k)
+              x[k] = std::min(step_point[k] + theta * (step_point[k] - previous_step_point[k]),
+                              bound[k]);
+            previous_step_point = step_point;
+          }
+        else
+          x = step_point;
 
         problem.evaluate(x, r);
         const IterationRecord rec =

@@ -128,6 +128,7 @@ namespace dualcontact
     settings.tolerance         = scene.solver.tolerance;
     settings.max_iterations    = scene.solver.max_iterations;
     settings.divergence_factor = scene.solver.divergence_factor;
+    settings.scheme            = scene.solver.scheme;
 
     const double E_star =
       ClosedForms::contact_modulus(scene.material.shear_modulus, scene.material.poisson_ratio);
@@ -193,7 +194,7 @@ namespace dualcontact
       {
         // The step-size estimate solves too: inside, so a failed solve is reported.
         if (scene.solver.step_size_meaning == "fraction of stable limit")
-          settings.step *= stable_step_limit(*problem);
+          settings.step *= stable_step_limit(*problem) * (settings.scheme == "accelerated" ? 0.5 : 1.);
         if (scene.loading.mode == "force")
           {
             force_control = find_depth_for_force(scene.loading.force,

@@ -237,3 +237,12 @@ add_cli_test(fem_hemisphere_hertz 0 "converged after"
 
 add_cli_test(bad_same_boundary_ids 2 "gmsh_same_ids.prm:7: entry 'Body/Finite element/Gmsh/Fixed boundary id': must differ from the contact boundary id"
   COMMAND ${DC} ${IN}/gmsh_same_ids.prm)
+
+# The accelerated scheme (Section 3) solves the same FEM problem.
+add_cli_test(fem_dual_accelerated 0 "converged after"
+  COMMAND ${DC} --set "Solver/Scheme=accelerated" --set Solver/Tolerance=1e-10
+          --set "Output/Write VTU=false" --output ${OUT}/fem_dual_accelerated ${BALL_BLOCK})
+set_tests_properties(fem_dual_accelerated PROPERTIES FIXTURES_SETUP fem_accelerated)
+add_test(NAME fem_accelerated_equals_first_order COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/compare_summaries.py
+  --physics-only --tolerance 1e-6 ${OUT}/fem_dual/summary.json ${OUT}/fem_dual_accelerated/summary.json)
+set_tests_properties(fem_accelerated_equals_first_order PROPERTIES FIXTURES_REQUIRED "fem_accelerated;fem_primal_dual")

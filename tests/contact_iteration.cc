@@ -155,6 +155,30 @@ int main()
     CHECK(diff.linfty_norm() < 1e-10);
   }
 
+  // The accelerated (second-order) scheme reaches the same pressure, primal
+  // and dual, in fewer iterations (its step is half as long: rho <= 1/lambda).
+  for (const bool dual : {false, true})
+    {
+      Setup                           s(32, "sphere", "normal gap");
+      std::unique_ptr<ContactProblem> problem =
+        make_contact_problem(dual ? "dual" : "primal", *s.body, s.constraint.gap);
+      IterationResult      plain, fast;
+      const Vector<double> p_plain = solve(*problem, plain);
+      IterationSettings    set = settings_for(*problem, 0.45);
+      set.scheme               = "accelerated";
+      Vector<double> x;
+      problem->initial_iterate(1., x);
+      fast = run_projected_iteration(*problem, x, set, quiet);
+      Vector<double> diff = problem->state().pressure;
+      diff -= p_plain;
+      std::cout << (dual ? "dual" : "primal") << ": first order " << plain.iterations
+                << " iterations, accelerated " << fast.iterations << ", max difference "
+                << diff.linfty_norm() << std::endl;
+      CHECK(fast.converged);
+      CHECK(diff.linfty_norm() < 1e-6 * p_plain.linfty_norm());
+      CHECK(fast.iterations < plain.iterations);
+    }
+
   // Every stopping rule stops the run and is named as the reason.
   for (const std::string rule : {"local", "global change", "global norm change"})
     {

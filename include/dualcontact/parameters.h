@@ -111,6 +111,7 @@ namespace dualcontact
     std::string  stopping_rule; ///< "local" | "global change" | "global norm change"
     unsigned int max_iterations;
     double       divergence_factor; ///< stop when the change grows by this factor
+    std::string  scheme; ///< "first order" or "accelerated"
 
     static void declare(ParameterHandler &prm);
     void        parse(ParameterHandler &prm);

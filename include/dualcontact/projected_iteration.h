@@ -23,6 +23,11 @@ namespace dualcontact
     double       tolerance = 1e-6;
     unsigned int max_iterations = 1000;
     double       divergence_factor = 1e6;
+    /**
+     * "first order": (1.3)/(2.4) as they stand, stable for rho < 2/lambda_max;
+     * "accelerated": with momentum, stable for rho <= 1/lambda_max.
+     */
+    std::string  scheme = "first order";
   };
 
   /** @brief How it ended. */
