@@ -1,5 +1,6 @@
 # Test programs: each links the library and prints "N passed, M failed".
 set(DUALCONTACT_UNIT_TESTS
+  closed_forms
   halfspace_kernels
   influence_operator
   hertz_convergence
