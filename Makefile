@@ -4,7 +4,7 @@
 BUILD ?= build
 JOBS  ?= 2
 
-.PHONY: all setup build run test benchmark benchmark-fem verify figures clean
+.PHONY: all setup build run test benchmark benchmark-fem verify paper-example figures clean
 
 all: run
 
@@ -29,6 +29,9 @@ benchmark-fem: build
 
 verify: build
 	/usr/bin/python3 tools/verify_fem.py $(BUILD)
+
+paper-example: build
+	/usr/bin/python3 tools/paper_example.py $(BUILD)
 
 figures: build
 	./tools/make_figures.sh $(BUILD)
