@@ -295,7 +295,7 @@ namespace dualcontact
                       "2/lambda_max; accelerated: a second-order scheme, the "
                       "projected step taken from an extrapolation of the last "
                       "two (Nesterov momentum, restarted when a step goes "
-                      "uphill), stable for rho <= 1/lambda_max. 'fraction of "
+                      "uphill or the steps shrink), stable for rho <= 1/lambda_max. 'fraction of "
                       "stable limit' refers to the chosen scheme's limit.");
     prm.declare_entry("Divergence factor", "1e6", Double(1, max_double),
                       "[-] The run is declared divergent when the change "

@@ -42,11 +42,19 @@ namespace dualcontact
     const unsigned int oscillation_window   = 25;
     // The accelerated scheme (the paper's Section 3: a second-order
     // "differential equation" for p, discretised) takes the projected step
-    // from an extrapolation x of the last two steps (Nesterov's momentum),
-    // dropping the momentum whenever a step goes uphill (O'Donoghue-Candes).
-    const bool     accelerated = settings.scheme == "accelerated";
-    Vector<double> step_point  = x, previous_step_point = x;
-    unsigned int   momentum_age = 0;
+    // from an extrapolation x of the last two steps (Nesterov's momentum).
+    // The momentum is dropped when a step goes uphill (O'Donoghue-Candes)
+    // and when the steps start to shrink (Su-Boyd-Candes): the uphill test
+    // alone almost never fires here, and Nesterov without restarts loses the
+    // linear rate of a strongly convex problem (a flat punch then needed more
+    // iterations than the first-order scheme). The shrink test waits for the
+    // momentum to build up first; 50 steps was the best of 1..80 on the
+    // half-space grids M = 16..512 (doc/benchmark_halfspace.md).
+    const bool         accelerated = settings.scheme == "accelerated";
+    const unsigned int momentum_build_up = 50;
+    Vector<double>     step_point = x, previous_step_point = x;
+    unsigned int       momentum_age = 0;
+    double             previous_speed = 0;
     for (unsigned int n = 1; n <= settings.max_iterations; ++n)
       {
         const Vector<double> &bound = problem.bound();
@@ -54,10 +62,16 @@ namespace dualcontact
           step_point[k] = std::min(x[k] - settings.step * r[k], bound[k]);
         if (accelerated)
           {
-            double uphill = 0;
+            double uphill = 0, speed = 0;
             for (unsigned int k = 0; k < x.size(); ++k)
-              uphill += r[k] * (step_point[k] - previous_step_point[k]);
-            momentum_age = (uphill > 0 ? 1 : momentum_age + 1);
+              {
+                const double step_k = step_point[k] - previous_step_point[k];
+                uphill += r[k] * step_k;
+                speed += step_k * step_k;
+              }
+            const bool slowing = momentum_age > momentum_build_up && speed < previous_speed;
+            previous_speed     = speed;
+            momentum_age       = (uphill > 0 || slowing) ? 1 : momentum_age + 1;
             const double theta = (momentum_age - 1.) / (momentum_age + 2.);
             for (unsigned int k = 0; k < x.size(); ++k)
               x[k] = std::min(step_point[k] + theta * (step_point[k] - previous_step_point[k]),

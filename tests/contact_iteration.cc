@@ -179,6 +179,29 @@ int main()
       CHECK(fast.iterations < plain.iterations);
     }
 
+  // On a flat punch, where the momentum is never uphill and only the
+  // restart on shrinking steps keeps the linear rate, the accelerated
+  // scheme needs under a third of the iterations (0.27 measured; with the
+  // uphill restart alone it was 0.48).
+  {
+    Setup           s(64, "flat punch", "normal gap");
+    PrimalProblem   primal(*s.body, s.constraint.gap);
+    IterationResult plain, fast;
+    const Vector<double> p_plain = solve(primal, plain);
+    IterationSettings    set     = settings_for(primal, 0.45);
+    set.scheme                   = "accelerated";
+    Vector<double> x;
+    primal.initial_iterate(1., x);
+    fast                = run_projected_iteration(primal, x, set, quiet);
+    Vector<double> diff = primal.state().pressure;
+    diff -= p_plain;
+    std::cout << "flat punch: first order " << plain.iterations << " iterations, accelerated "
+              << fast.iterations << ", max difference " << diff.linfty_norm() << std::endl;
+    CHECK(fast.converged);
+    CHECK(diff.linfty_norm() < 1e-6 * p_plain.linfty_norm());
+    CHECK(3 * fast.iterations < plain.iterations);
+  }
+
   // Every stopping rule stops the run and is named as the reason.
   for (const std::string rule : {"local", "global change", "global norm change"})
     {

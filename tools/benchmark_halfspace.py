@@ -17,11 +17,12 @@ import dualcontact_runs
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
-def run(build, m, application):
+def run(build, m, application, scheme="first order"):
     return dualcontact_runs.run(build, "ball_halfspace.prm", {
         "Stamp/Shape": "paraboloid",
         "Body/Half-space/Grid cells per side": m,
         "Body/Half-space/Influence matrix application": application,
+        "Solver/Scheme": scheme,
         "Output/Profile iterations": 1})
 
 
@@ -34,7 +35,7 @@ def main():
     header = ("| M | [B] | iterations | wall s | ms per [B] | peak MB | [B] MB "
               "| force err | p_max err | radius err |")
     rule = "|" + "---|" * 10
-    rows = []
+    rows, scheme_rows = [], []
     m = 16
     while m <= args.max_m:
         for application in (["dense", "fft"] if m <= 32 else ["fft"]):
@@ -45,6 +46,14 @@ def main():
                 f"| {s['operator_memory_mb']:.1f} | {s['error_total_force']:+.2e} "
                 f"| {s['error_max_pressure']:+.2e} | {s['error_contact_radius']:+.2e} |")
             print(rows[-1], flush=True)
+        # The same grid under the accelerated scheme (Section 3).
+        a = run(args.build, m, "fft", "accelerated")
+        scheme_rows.append(
+            f"| {m} | {s['iterations']} | {a['iterations']} "
+            f"| {a['iterations'] / s['iterations']:.2f} | {s['wall_seconds']:.2f} "
+            f"| {a['wall_seconds']:.2f} | {a['total_force'] / s['total_force'] - 1:+.1e} "
+            f"| {a['max_pressure'] / s['max_pressure'] - 1:+.1e} |")
+        print(scheme_rows[-1], flush=True)
         m *= 2
 
     text = "\n".join([
@@ -60,7 +69,17 @@ def main():
         "influence matrix (normal block), 'peak MB' the process's high-water "
         "mark (VmHWM), '[B] MB' what the operator itself holds.",
         "",
-        header, rule, *rows, ""])
+        header, rule, *rows, "",
+        "## First-order against accelerated scheme",
+        "",
+        "`Solver/Scheme = accelerated` (Nesterov momentum, restarted when a "
+        "step goes uphill or the steps shrink; 0.9 of its own limit 1/lambda_max) on the same FFT runs; the "
+        "last two columns are the accelerated answer relative to the first-order "
+        "one (both stop at eps = 1e-6, so they agree to about that).",
+        "",
+        "| M | first-order iterations | accelerated iterations | ratio "
+        "| first-order wall s | accelerated wall s | force diff | p_max diff |",
+        "|" + "---|" * 8, *scheme_rows, ""])
     with open(os.path.join(TOP, "doc", "benchmark_halfspace.md"), "w") as f:
         f.write(text)
     print("written to doc/benchmark_halfspace.md")
