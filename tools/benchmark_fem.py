@@ -52,6 +52,11 @@ def main():
         configurations.append(({fe + "Global refinements": 5, fe + "Local refinements": 3,
                                 "Solver/Tolerance": "1e-6"},
                                "Q1, global 5 + 3 local, eps 1e-6"))
+    # The accelerated scheme (Section 3) on the Q1 meshes at eps 1e-6.
+    for g in refinements:
+        configurations.append(({fe + "Global refinements": g, "Solver/Tolerance": "1e-6",
+                                "Solver/Scheme": "accelerated"},
+                               f"Q1, global {g}, eps 1e-6, accelerated"))
     # Block size at a fixed surface resolution (h = 1/8, 1/32 near the stamp).
     sizes = [] if args.quick else [(2, 3), (4, 4), (8, 5)]
     for width, g in sizes:
@@ -77,7 +82,7 @@ def main():
               f"{s['wall_seconds']:7.1f} s  force {s['total_force']:.6f}  "
               f"err {s['error_total_force']:+.3e}", flush=True)
 
-    sweep = [r for r in results if "block" not in r[0]]
+    sweep = [r for r in results if "block" not in r[0] and "accelerated" not in r[0]]
     finest = max(sweep, key=lambda r: (r[2]["dofs"], -float(r[1]["Solver/Tolerance"])))
     f_ref = finest[2]["total_force"]
 
@@ -119,6 +124,21 @@ def main():
             "grows, " + " -> ".join(
                 f"{r[2]['contact_solve_seconds'] / r[2]['first_solve_seconds']:.0f}" for r in q1) +
             ".")
+    all_runs = {r[0]: r[2] for r in results}
+    pairs = [(l.replace(", accelerated", ""), l) for l in all_runs
+             if l.endswith("accelerated") and l.replace(", accelerated", "") in all_runs]
+    if pairs:
+        findings.append(
+            "The accelerated scheme (Solver/Scheme, restarted Nesterov momentum) on the "
+            "same Q1 meshes at eps 1e-6: iterations " + ", ".join(
+                f"{all_runs[f]['iterations']} -> {all_runs[a]['iterations']}" for f, a in pairs) +
+            " (elastic solves " + ", ".join(
+                f"{all_runs[a]['elastic_solves'] / all_runs[f]['elastic_solves']:.2f}" for f, a in pairs) +
+            " of the first-order run's; the solves are "
+            f"{100 * fs['solve_seconds'] / fs['wall_seconds']:.0f} % of the finest run's time), the force the "
+            "same to " + f"{max(abs(all_runs[a]['total_force'] / all_runs[f]['total_force'] - 1) for f, a in pairs):.1e}" +
+            ". Solve counts, not wall times, are compared: with `--cache` the two rows "
+            "of a pair may come from different sweeps.")
     by_label = {r[0]: r[2] for r in sweep}
     eps_effect = [abs(by_label[l]["total_force"] / by_label[l.replace("1e-4", "1e-6")]["total_force"] - 1)
                   for l in by_label if l.endswith("1e-4") and l.replace("1e-4", "1e-6") in by_label]
@@ -152,7 +172,8 @@ def main():
         *[f + "\n" for f in findings],
         "The raw summaries of these runs are in `benchmark_fem_runs.json` (written with "
         "`--cache doc/benchmark_fem_runs.json`, which also lets an interrupted sweep "
-        "resume; this table's sweep was resumed once that way). The plot "
+        "resume or a new row be added without re-running the others; this table's "
+        "sweep was resumed once that way, and its accelerated rows were added later). The plot "
         "`figures/benchmark_fem.png` shows the force error against the finest run "
         "over wall time.",
         "",
