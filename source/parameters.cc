@@ -279,7 +279,14 @@ namespace dualcontact
     prm.declare_entry("Tolerance", "1e-6", Double(0, max_double),
                       "[S] eps of the stopping rule; > 0. For the local rule a "
                       "pressure; for the global rules a sum of cell pressures, "
-                      "as the paper's ||p|| = sum |p|.");
+                      "as the paper's ||p|| = sum |p|. See 'Tolerance meaning'.");
+    prm.declare_entry("Tolerance meaning", "absolute", Selection("absolute|relative"),
+                      "absolute: eps as given, in pressure units (the paper's "
+                      "rule); relative: eps times the current pressure's own "
+                      "scale, max_ij |p| for the local rule and ||p|| for the "
+                      "global ones, so that eps does not depend on the units "
+                      "of the scene (an absolute eps that is large against the "
+                      "pressure stops the run early; the summary warns of it).");
     prm.declare_entry("Stopping rule", "local",
                       Selection("local|global change|global norm change"),
                       "local: max_ij |p^{N+1} - p^N| < eps (the paper's "
@@ -311,6 +318,7 @@ namespace dualcontact
     step_size_meaning = prm.get("Step size meaning");
     initial_pressure  = prm.get_double("Initial pressure");
     tolerance         = prm.get_double("Tolerance");
+    tolerance_meaning = prm.get("Tolerance meaning");
     stopping_rule     = prm.get("Stopping rule");
     max_iterations    = prm.get_integer("Maximum iterations");
     divergence_factor = prm.get_double("Divergence factor");

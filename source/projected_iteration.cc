@@ -123,7 +123,13 @@ namespace dualcontact
                                  std::to_string(oscillation_window) + " iterations";
             return result;
           }
-        if (measure_of_rule < settings.tolerance)
+        const double scale_of_rule =
+          !settings.relative_tolerance     ? 1. :
+          settings.stopping_rule == "local" ? problem.state().pressure.linfty_norm() :
+                                              rec.pressure_norm;
+        // A change of exactly zero is a fixed point, also when the relative
+        // threshold is zero (no contact, p = 0).
+        if (measure_of_rule < settings.tolerance * scale_of_rule || measure_of_rule == 0)
           {
             result.converged   = true;
             result.stop_reason = settings.stopping_rule;

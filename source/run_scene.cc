@@ -126,6 +126,7 @@ namespace dualcontact
     settings.step = scene.solver.step_size;
     settings.stopping_rule     = scene.solver.stopping_rule;
     settings.tolerance         = scene.solver.tolerance;
+    settings.relative_tolerance = scene.solver.tolerance_meaning == "relative";
     settings.max_iterations    = scene.solver.max_iterations;
     settings.divergence_factor = scene.solver.divergence_factor;
     settings.scheme            = scene.solver.scheme;
@@ -236,6 +237,26 @@ namespace dualcontact
     const double          wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+    // An absolute eps that is large against the pressure's own scale (a
+    // scene in other units, a tiny load) stops the run before the pressure
+    // settles: say so rather than let "converged" stand alone.
+    std::string tolerance_warning;
+    {
+      const double scale = scene.solver.stopping_rule == "local" ? state.pressure.linfty_norm() :
+                                                                   state.pressure.l1_norm();
+      if (!settings.relative_tolerance && result.converged && scale > 0 &&
+          settings.tolerance > 1e-3 * scale)
+        {
+          std::ostringstream w;
+          w << "Solver/Tolerance = " << settings.tolerance << " is "
+            << settings.tolerance / scale << " times the pressure's own scale " << scale
+            << " (" << (scene.solver.stopping_rule == "local" ? "max |p|" : "||p||")
+            << "): the run may have stopped before the pressure settled; lower it, or set "
+               "Solver/Tolerance meaning = relative";
+          tolerance_warning = w.str();
+        }
+    }
+
     Summary summary;
     summary.add("engine", engine->name());
     summary.add("body", scene.body.model);
@@ -245,6 +266,8 @@ namespace dualcontact
     summary.add("loading", scene.loading.mode);
     summary.add("converged", result.converged);
     summary.add("stop_reason", result.stop_reason);
+    if (!tolerance_warning.empty())
+      summary.add("warning", tolerance_warning);
     summary.add("iterations", long(next_iteration > 0 ? next_iteration - 1 : 0));
     summary.add("load_steps", long(load_step));
     summary.add("depth", depth);
@@ -339,6 +362,8 @@ namespace dualcontact
         if (R > 0 && scene.stamp.shape == "sphere" && scene.body.model == "half-space")
           out << "  (Hertz is the paraboloid approximation of the sphere)\n";
       }
+    if (!tolerance_warning.empty())
+      out << "  warning: " << tolerance_warning << "\n";
     if (scene.output.print_timings)
       out << "  wall time " << fixed(wall, 3) << " s; " << engine->timing_line() << "\n";
 

@@ -60,6 +60,7 @@ endforeach()
 # The paper's example 1: what it writes is complete and consistent.
 add_cli_test(paper_example_outputs 0 "Hertz"
   COMMAND ${DC} --output ${OUT}/paper_example_outputs ${DEFAULT_SCENE}
+  FORBID "warning"
   FILES ${OUT}/paper_example_outputs/parameters.prm
         ${OUT}/paper_example_outputs/profile_iteration_0005.csv
         ${OUT}/paper_example_outputs/surface.vtu
@@ -100,6 +101,20 @@ add_cli_test(prescribed_force 0 "total force +0\\.(2|19999[0-9]*|20000[0-9]*) "
           --set "Loading/Force tolerance=1e-6" --output ${OUT}/prescribed_force ${DEFAULT_SCENE})
 add_cli_test(no_contact 0 "does not touch the surface: no contact, zero force"
   COMMAND ${DC} --set Loading/Depth=-0.01 --output ${OUT}/no_contact ${DEFAULT_SCENE})
+add_cli_test(no_contact_relative_tolerance 0 "does not touch the surface: no contact, zero force"
+  COMMAND ${DC} --set Loading/Depth=-0.01 --set "Solver/Tolerance meaning=relative"
+          --output ${OUT}/no_contact_relative_tolerance ${DEFAULT_SCENE})
+
+# The paper's absolute eps in a scene whose pressures are 1e-9: the run
+# stops at once, and says the tolerance was too coarse; a relative eps runs
+# the iteration as in the paper's units, and does not warn.
+add_cli_test(tolerance_coarse_warning 0 "warning: Solver/Tolerance = 1e-06 is [0-9.]+ times the pressure's own scale"
+  COMMAND ${DC} --set "Material/Shear modulus=1e-9" --set "Output/Write VTU=false"
+          --output ${OUT}/tolerance_coarse_warning ${DEFAULT_SCENE})
+add_cli_test(tolerance_relative 0 "converged after"
+  COMMAND ${DC} --set "Material/Shear modulus=1e-9" --set "Solver/Tolerance meaning=relative"
+          --set "Output/Write VTU=false" --output ${OUT}/tolerance_relative ${DEFAULT_SCENE}
+  FORBID "warning")
 
 # Failures of the iteration: their own exit status, the history kept.
 add_cli_test(diverging_step 4 "diverged.*history so far is in"

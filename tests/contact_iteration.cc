@@ -30,14 +30,14 @@ namespace
     std::unique_ptr<HalfSpaceOperator> body;
 
     Setup(const unsigned m, const std::string &shape, const std::string &condition,
-          const double d = depth)
+          const double d = depth, const double shear_modulus = G)
       : grid(1.0, m)
       , stamp(make_stamp(StampParameters{shape, shape == "flat punch" ? 0.3 : R, ""}))
     {
       for (unsigned k = 0; k < grid.n_cells(); ++k)
         points.push_back(grid.centre(k));
       constraint = make_contact_constraint(points, *stamp, d, condition);
-      body       = std::make_unique<HalfSpaceOperator>(grid, G, nu, constraint, false);
+      body = std::make_unique<HalfSpaceOperator>(grid, shear_modulus, nu, constraint, false);
     }
   };
 
@@ -201,6 +201,38 @@ int main()
     CHECK(diff.linfty_norm() < 1e-6 * p_plain.linfty_norm());
     CHECK(3 * fast.iterations < plain.iterations);
   }
+
+  // A relative tolerance makes the run independent of the units: with the
+  // shear modulus 1e-9 times smaller the iteration takes the same steps and
+  // every pressure is 1e-9 times smaller, under each rule. (The absolute
+  // eps of the paper would stop that run after a step or two.)
+  for (const std::string rule : {"local", "global change", "global norm change"})
+    {
+      std::vector<Vector<double>> pressures;
+      std::vector<unsigned int>   iterations;
+      for (const double shear : {1.0, 1e-9})
+        {
+          Setup             s(16, "sphere", "normal gap", depth, shear);
+          PrimalProblem     primal(*s.body, s.constraint.gap);
+          IterationSettings set  = settings_for(primal);
+          set.stopping_rule      = rule;
+          set.relative_tolerance = true;
+          Vector<double> x;
+          primal.initial_iterate(shear, x); // p^0 in the scene's own scale
+          const IterationResult r = run_projected_iteration(primal, x, set, quiet);
+          CHECK(r.converged);
+          pressures.push_back(primal.state().pressure);
+          pressures.back() /= shear;
+          iterations.push_back(r.iterations);
+        }
+      Vector<double> diff = pressures[0];
+      diff -= pressures[1];
+      std::cout << "relative tolerance, " << rule << ": " << iterations[0] << " and "
+                << iterations[1] << " iterations, max scaled difference " << diff.linfty_norm()
+                << std::endl;
+      CHECK(iterations[0] == iterations[1]);
+      CHECK(diff.linfty_norm() < 1e-9 * pressures[0].linfty_norm());
+    }
 
   // Every stopping rule stops the run and is named as the reason.
   for (const std::string rule : {"local", "global change", "global norm change"})

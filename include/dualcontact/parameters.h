@@ -108,6 +108,7 @@ namespace dualcontact
     std::string  step_size_meaning; ///< "absolute" | "fraction of stable limit"
     double       initial_pressure; ///< magnitude of the uniform p^0 [S]
     double       tolerance; ///< eps [S] (local rule) or [S] summed over cells (global rules)
+    std::string  tolerance_meaning; ///< "absolute" | "relative" (to the pressure's own scale)
     std::string  stopping_rule; ///< "local" | "global change" | "global norm change"
     unsigned int max_iterations;
     double       divergence_factor; ///< stop when the change grows by this factor

@@ -21,6 +21,10 @@ namespace dualcontact
     double       step = 1; ///< rho (absolute)
     std::string  stopping_rule = "local"; ///< local | global change | global norm change
     double       tolerance = 1e-6;
+    /** false: the rule's measure is compared with tolerance itself; true:
+     *  with tolerance times the same measure of the pressure (max |p| for the
+     *  local rule, ||p|| for the global ones). */
+    bool         relative_tolerance = false;
     unsigned int max_iterations = 1000;
     double       divergence_factor = 1e6;
     /**
