@@ -470,6 +470,14 @@ namespace dualcontact
           system.direct->solve(system.solution, rhs);
         else
           {
+            // Warm start from the last solution, unless it is a worse guess
+            // than zero (after the step estimate, or when the load drops by
+            // orders of magnitude): the tolerance is relative to the
+            // right-hand side, and a start far above it asks CG for more
+            // digits than double precision holds.
+            TrilinosWrappers::MPI::Vector residual(rhs);
+            if (system.matrix.residual(residual, system.solution, rhs) >= rhs.l2_norm())
+              system.solution = 0;
             TrilinosWrappers::SolverCG cg(control);
             cg.solve(system.matrix, system.solution, rhs, system.amg);
           }
@@ -483,6 +491,22 @@ namespace dualcontact
                 << " (raise Body/Finite element/Maximum linear iterations, or use "
                    "Linear solver = direct)";
         throw LinearSolverFailure(message.str());
+      }
+    catch (const ExceptionBase &e)
+      {
+        // Trilinos reports its own failures (AztecOO's loss of precision,
+        // Amesos's singular matrix) as deal.II exceptions: the same stop.
+        std::string text = e.what();
+        const auto  info = text.find("Additional information:");
+        if (info != std::string::npos)
+          text = text.substr(info + std::string("Additional information:").size());
+        std::istringstream words(text);
+        std::string        word, brief;
+        while (words >> word && word.rfind("----", 0) != 0 && word != "Stacktrace:")
+          brief += (brief.empty() ? "" : " ") + word;
+        throw LinearSolverFailure("the elastic solve failed in Trilinos: " + brief +
+                                  " (is Body/Finite element/Linear solver tolerance "
+                                  "below what double precision reaches?)");
       }
     system.constraints.distribute(system.solution);
     last_solution.reinit(owned, relevant, comm);

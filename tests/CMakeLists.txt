@@ -214,6 +214,18 @@ add_cli_test(linear_solver_fails 5 "linear solver failed: the elastic solve \\(C
 add_cli_test(linear_solver_fails_two_ranks 5 "linear solver failed"
   COMMAND ${MPIEXEC_PROGRAM} -np 2 ${DC} --set "Body/Finite element/Maximum linear iterations=1"
           --output ${OUT}/linear_solver_fails_two_ranks ${BALL_BLOCK})
+# Trilinos's own failure (AztecOO cannot reach a tolerance below double
+# precision) stops the run the same way, on every rank.
+add_cli_test(linear_solver_precision_two_ranks 5 "failed in Trilinos: AztecOO[^\n]*loss of precision"
+  COMMAND ${MPIEXEC_PROGRAM} -np 2 ${DC} --set "Body/Finite element/Linear solver tolerance=1e-18"
+          --output ${OUT}/linear_solver_precision_two_ranks ${BALL_BLOCK}
+  FILES ${OUT}/linear_solver_precision_two_ranks/history.csv)
+# A load many orders below the step estimate's: the warm start must not ask
+# CG for more digits than double precision holds.
+add_cli_test(fem_tiny_load 0 "converged after"
+  COMMAND ${DC} --set Loading/Depth=1e-7 --set "Solver/Tolerance meaning=relative"
+          --set "Output/Write VTU=false" --output ${OUT}/fem_tiny_load ${BALL_BLOCK}
+  FORBID "warning")
 add_cli_test(bad_mesh_two_ranks 2 "cannot open the mesh file"
   COMMAND ${MPIEXEC_PROGRAM} -np 2 ${DC} ${IN}/gmsh_missing_mesh.prm)
 # The linearized condition on a curved S_c (the hemisphere on a flat).
