@@ -57,6 +57,10 @@ def main():
         configurations.append(({fe + "Global refinements": g, "Solver/Tolerance": "1e-6",
                                 "Solver/Scheme": "accelerated"},
                                f"Q1, global {g}, eps 1e-6, accelerated"))
+    if not args.quick:
+        configurations.append(({fe + "Global refinements": 5, fe + "Local refinements": 3,
+                                "Solver/Tolerance": "1e-6", "Solver/Scheme": "accelerated"},
+                               "Q1, global 5 + 3 local, eps 1e-6, accelerated"))
     # Block size at a fixed surface resolution (h = 1/8, 1/32 near the stamp).
     sizes = [] if args.quick else [(2, 3), (4, 4), (8, 5)]
     for width, g in sizes:
