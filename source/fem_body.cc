@@ -54,6 +54,7 @@ namespace dualcontact
     std::unique_ptr<TrilinosWrappers::SolverDirect> direct;
     std::unique_ptr<Epetra_MultiVector>         null_space;
     TrilinosWrappers::MPI::Vector               solution; ///< owned, the warm start
+    TrilinosWrappers::MPI::Vector               residual; ///< owned, scratch for the warm-start test
   };
 
   template <int dim>
@@ -451,6 +452,7 @@ namespace dualcontact
         system->amg.initialize(system->matrix, list);
       }
     system->solution.reinit(owned, comm);
+    system->residual.reinit(owned, comm);
     stats.assembly_seconds += seconds_since(start);
     return system;
   }
@@ -475,8 +477,7 @@ namespace dualcontact
             // orders of magnitude): the tolerance is relative to the
             // right-hand side, and a start far above it asks CG for more
             // digits than double precision holds.
-            TrilinosWrappers::MPI::Vector residual(rhs);
-            if (system.matrix.residual(residual, system.solution, rhs) >= rhs.l2_norm())
+            if (system.matrix.residual(system.residual, system.solution, rhs) >= rhs.l2_norm())
               system.solution = 0;
             TrilinosWrappers::SolverCG cg(control);
             cg.solve(system.matrix, system.solution, rhs, system.amg);
@@ -505,8 +506,9 @@ namespace dualcontact
         while (words >> word && word.rfind("----", 0) != 0 && word != "Stacktrace:")
           brief += (brief.empty() ? "" : " ") + word;
         throw LinearSolverFailure("the elastic solve failed in Trilinos: " + brief +
-                                  " (is Body/Finite element/Linear solver tolerance "
-                                  "below what double precision reaches?)");
+                                  " (a loss of precision means Body/Finite element/"
+                                  "Linear solver tolerance asks for more than double "
+                                  "precision holds)");
       }
     system.constraints.distribute(system.solution);
     last_solution.reinit(owned, relevant, comm);

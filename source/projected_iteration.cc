@@ -48,8 +48,9 @@ namespace dualcontact
     // alone almost never fires here, and Nesterov without restarts loses the
     // linear rate of a strongly convex problem (a flat punch then needed more
     // iterations than the first-order scheme). The shrink test waits for the
-    // momentum to build up first; 50 steps was the best of 1..80 on the
-    // half-space grids M = 16..512 (doc/benchmark_halfspace.md).
+    // momentum to build up first; 50 steps did best in a one-off trial of
+    // 1..80 on the half-space grids M = 16..512 (the resulting iteration
+    // counts are in doc/benchmark_halfspace.md, made by make benchmark).
     const bool         accelerated = settings.scheme == "accelerated";
     const unsigned int momentum_build_up = 50;
     Vector<double>     step_point = x, previous_step_point = x;
