@@ -19,28 +19,10 @@ if(NOT FFTW3_INCLUDE_DIR OR NOT FFTW3_LIBRARY)
   message(FATAL_ERROR "FFTW3 not found (Debian package libfftw3-dev).")
 endif()
 
-set(DUALCONTACT_SOURCES
-  source/command_line.cc
-  source/contact_condition.cc
-  source/halfspace_kernels.cc
-  source/contact_problem.cc
-  source/elasticity.cc
-  source/fem_body.cc
-  source/fem_mesh.cc
-  source/halfspace_operator.cc
-  source/halfspace_engine.cc
-  source/fem_engine.cc
-  source/hertz.cc
-  source/influence_operator.cc
-  source/input_error.cc
-  source/load_control.cc
-  source/output_files.cc
-  source/parameters.cc
-  source/projected_iteration.cc
-  source/run_scene.cc
-  source/stamp.cc
-  source/surface_grid.cc
-)
+# The library: every source under source/, one folder per concept
+# (doc/architecture.md). A new plugin is a new file here and one line in
+# its folder's register list.
+file(GLOB_RECURSE DUALCONTACT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/source/*.cc)
 
 add_library(dualcontact_lib ${DUALCONTACT_SOURCES})
 target_include_directories(dualcontact_lib PUBLIC include ${FFTW3_INCLUDE_DIR})

@@ -4,9 +4,9 @@
  * message with a distinct exit status when anything goes wrong, on every rank.
  */
 
-#include <dualcontact/command_line.h>
-#include <dualcontact/input_error.h>
-#include <dualcontact/run_scene.h>
+#include <dualcontact/parameters/command_line.h>
+#include <dualcontact/base/input_error.h>
+#include <dualcontact/app/run_scene.h>
 
 #include <deal.II/base/mpi.h>
 

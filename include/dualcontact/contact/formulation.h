@@ -1,0 +1,66 @@
+#pragma once
+
+/**
+ * @file
+ * @brief The primal (Section 1) and dual (Section 2) forms of the contact
+ * problem, as a projected step x <- P(x - rho r(x)) that the schemes of
+ * iteration/ take and the driver repeats.
+ *
+ * - primal: x = traction (pressure p <= 0), r = u(p) - g, bound 0       (1.3)
+ * - dual:   x = displacement (u_N), r = sigma_N(u_N), bound g           (2.4)
+ * The projection P is the contact law's.
+ */
+
+#include <dualcontact/contact/law/contact_law.h>
+#include <dualcontact/contact/parameters.h>
+#include <dualcontact/engine/surface_operator.h>
+
+#include <memory>
+
+namespace dualcontact
+{
+  class Formulation
+  {
+  public:
+    Formulation(SurfaceOperator &body, const ContactLaw &law, const Vector<double> &gap);
+    virtual ~Formulation() = default;
+
+    /**
+     * @brief x^0: the primal starts from a uniform compressive pressure of
+     * magnitude @p pressure (the paper's p^0 = 1); the dual from
+     * u_N^0 = min(delta_N, 0).
+     */
+    virtual void initial_iterate(double pressure, SurfaceField &x) const = 0;
+
+    /** @brief r(x), filling state() for this x. */
+    virtual void evaluate(const SurfaceField &x, SurfaceField &r) = 0;
+
+    /** @brief The linear part of r, for the step-size estimate. */
+    virtual void apply_linear(const SurfaceField &v, SurfaceField &out) = 0;
+
+    /** @brief x onto the admissible set: the law's projection with this form's bound. */
+    void project(SurfaceField &x) const { law.project(x, normal_bound()); }
+
+    /** @brief The gap g may change (prescribed force moves the stamp). */
+    void set_gap(const Vector<double> &new_gap) { gap = new_gap; }
+
+    const SurfaceState &state() const { return current; }
+    unsigned int        n_points() const { return surface.n_points(); }
+    unsigned int        n_components() const { return law.n_components(); }
+
+  protected:
+    SurfaceOperator  &surface;
+    const ContactLaw &law;
+    Vector<double>    gap;
+    SurfaceState      current;
+
+    /** @brief What the normal component of x may not exceed. */
+    virtual const Vector<double> &normal_bound() const = 0;
+    /** @brief state().sets from the points this form finds in contact. */
+    void classify(const std::vector<bool> &in_contact);
+  };
+
+  /** @brief The form @p algorithm names, on @p body under @p law. */
+  std::unique_ptr<Formulation> make_formulation(Algorithm algorithm, SurfaceOperator &body,
+                                                const ContactLaw &law, const Vector<double> &gap);
+} // namespace dualcontact

@@ -1,0 +1,61 @@
+#pragma once
+
+/**
+ * @file
+ * @brief The nodes of the candidate contact surface S_c: where they are,
+ * their area-weighted outward normals and lumped areas, and their dofs.
+ *
+ * Surface vectors are replicated on every rank, numbered in one global order
+ * (by the dof index of the node's first component); each rank knows the dofs
+ * of its locally relevant nodes and which nodes it owns.
+ */
+
+#include <dualcontact/engine/fem/discretization.h>
+
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/vector.h>
+
+#include <array>
+#include <map>
+#include <vector>
+
+namespace dualcontact
+{
+  template <int dim>
+  class ContactSurface
+  {
+  public:
+    struct Node
+    {
+      std::array<dealii::types::global_dof_index, dim> dofs;
+      unsigned int component; ///< the one the contact constraint solves for
+    };
+
+    /** @brief The free nodes of S_c: those @p held (fixed, hanging) are left out. */
+    ContactSurface(const FemDiscretization<dim> &space, const dealii::AffineConstraints<double> &held);
+
+    /** @brief Keep only the nodes @p keep (indices into the current list). */
+    void restrict_to(const std::vector<unsigned int> &keep);
+
+    unsigned int                         size() const { return point_list.size(); }
+    const std::vector<dealii::Point<3>> &points() const { return point_list; }
+    const std::vector<dealii::Tensor<1, 3>> &normals() const { return normal_list; }
+    const dealii::Vector<double>            &areas() const { return area_list; }
+    const std::map<unsigned int, Node>      &relevant_nodes() const { return nodes; }
+    const std::vector<unsigned int>         &owned_points() const { return owned; }
+
+    /** @brief The surface vector each rank filled at its owned points, summed over ranks. */
+    dealii::Vector<double> gather(const dealii::Vector<double> &owned_values) const;
+
+  private:
+    MPI_Comm                          comm;
+    std::vector<dealii::Point<3>>     point_list;
+    std::vector<dealii::Tensor<1, 3>> normal_list;
+    dealii::Vector<double>            area_list;
+    std::map<unsigned int, Node>      nodes;
+    std::vector<unsigned int>         owned;
+
+    void add_ghost_nodes(const FemDiscretization<dim> &space,
+                         const std::map<dealii::types::global_dof_index, unsigned int> &index_of);
+  };
+} // namespace dualcontact

@@ -1,0 +1,71 @@
+#pragma once
+
+/**
+ * @file
+ * @brief A finite elastic body meshed with finite elements, as a
+ * SurfaceOperator on the nodes of its candidate contact surface S_c.
+ *
+ * - stiffness (the dual iteration's step 2, (2.3)): the displacement
+ *   component w_k = c_k . u(x_k) is prescribed at every contact node by an
+ *   affine constraint, the tangential traction left zero; the consistent
+ *   reaction forces r = K u at the node, turned into a pressure with the
+ *   lumped surface mass A_k, give p_k = (c_k . r_k) / A_k.
+ * - compliance (the primal iteration with an implicit Green's operator):
+ *   nodal forces A_k p_k c_k, solve, read w_k = c_k . u(x_k).
+ * Both use the same lumped surface mass, so they are exact inverses of each
+ * other. Which dofs are constrained never changes, only the values: each
+ * system's matrix and preconditioner is built once and reused.
+ * The normal component is mapped (max_components() = 1).
+ */
+
+#include <dualcontact/engine/fem/constraints.h>
+#include <dualcontact/engine/fem/elastic_solver.h>
+#include <dualcontact/engine/fem/surface_cells.h>
+#include <dualcontact/engine/surface_operator.h>
+
+namespace dualcontact
+{
+  template <int dim>
+  class FemSurfaceOperator : public SurfaceOperator
+  {
+  public:
+    FemSurfaceOperator(const FiniteElementParameters &parameters, const MeshContext &context,
+                       MPI_Comm communicator, double shear_modulus, double poisson_ratio,
+                       dealii::TimerOutput &timer);
+
+    const ContactSurface<dim> &surface() const { return contact_surface; }
+
+    /** @brief Keep only the contact nodes @p keep (indices into the current list). */
+    void restrict_contact_points(const std::vector<unsigned int> &keep);
+
+    /** @brief The constraint directions c_k; the dual system is rebuilt if they change. */
+    void set_directions(const std::vector<dealii::Tensor<1, 3>> &directions);
+
+    unsigned int          n_points() const override { return contact_surface.size(); }
+    unsigned int          max_components() const override { return 1; }
+    void                  compliance(const SurfaceField &p, SurfaceField &w) override;
+    void                  stiffness(const SurfaceField &w, SurfaceField &p) override;
+    const Vector<double> &point_areas() const override { return contact_surface.areas(); }
+
+    /** @brief Volume and surface fields of the last solve as pvtu. */
+    void write_fields(const std::string &directory, const Vector<double> &pressure,
+                      const Vector<double> &gap, const Vector<double> &contact) const;
+
+    dealii::types::global_dof_index n_dofs() const { return space.dof_handler.n_dofs(); }
+    const SolveStatistics          &statistics() const { return stats; }
+
+  private:
+    const FiniteElementParameters            &parameters;
+    dealii::TimerOutput                      &timer;
+    FemDiscretization<dim>                    space;
+    BodyConstraints<dim>                      constraints;
+    ContactSurface<dim>                       contact_surface;
+    std::vector<dealii::Tensor<1, 3>>         directions;
+    std::unique_ptr<SurfaceCells<dim>>        surface_cells;
+    std::unique_ptr<ElasticSystem<dim>>       dual, primal;
+    dealii::TrilinosWrappers::MPI::Vector     last_solution; ///< ghosted
+    SolveStatistics                           stats;
+
+    void solve(ElasticSystem<dim> &system, const dealii::TrilinosWrappers::MPI::Vector &rhs);
+  };
+} // namespace dualcontact

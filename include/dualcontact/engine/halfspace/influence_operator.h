@@ -1,0 +1,82 @@
+#pragma once
+
+/**
+ * @file
+ * @brief The influence matrix [B] of the half-space surface grid: {u} = [B]{p}
+ * for piecewise-constant tractions, displacements collocated at the cell
+ * centres (paper, Section 4, example 1).
+ *
+ * B depends on cell offsets only (Toeplitz in each direction), so it is
+ * applied as a discrete convolution: zero-padded to 2M x 2M, which makes the
+ * circular convolution of the FFT the exact linear one (no wrap-around).
+ * Storage is O(M^2); the dense path is the test reference for small M.
+ */
+
+#include <dualcontact/engine/halfspace/surface_grid.h>
+
+#include <deal.II/lac/full_matrix.h>
+
+#include <complex>
+#include <memory>
+#include <vector>
+
+namespace dualcontact
+{
+  /** @brief Which traction and displacement components take part. */
+  enum class InfluenceComponents
+  {
+    normal_only, ///< u_z from p_z: all a frictionless normal-gap scene needs
+    all ///< the full 3N x 3N matrix with the normal-tangential coupling
+  };
+
+  /** @brief Applies [B] to a vector of cell tractions. */
+  class InfluenceOperator
+  {
+  public:
+    /**
+     * @p use_fft selects the convolution path; otherwise a dense matrix of
+     * (n_components N)^2 entries is stored.
+     */
+    InfluenceOperator(const SurfaceGrid &grid, double shear_modulus,
+                      double poisson_ratio, InfluenceComponents components,
+                      bool use_fft);
+    ~InfluenceOperator();
+
+    /** 1 (z only) or 3 (x, y, z). */
+    unsigned int n_components() const { return components.size(); }
+
+    /** The axis (0, 1, 2) of local component @p c. */
+    unsigned int axis(unsigned int c) const { return components[c]; }
+
+    /**
+     * @brief u = B t. Vectors hold n_components() blocks of n_cells values:
+     * entry c * N + k is component axis(c) at cell k.
+     */
+    void vmult(Vector<double> &u, const Vector<double> &t) const;
+
+    /** @brief The coefficient of B for (field cell, component) from (source cell, component). */
+    double coefficient(unsigned int alpha, unsigned int field_cell,
+                       unsigned int beta, unsigned int source_cell) const;
+
+    /** @brief The assembled matrix (for tests and small M). */
+    dealii::FullMatrix<double> assemble_dense() const;
+
+    bool uses_fft() const { return fft != nullptr; }
+
+    /** @brief Bytes held by the operator (matrix or spectra plus work arrays). */
+    std::size_t memory_consumption() const;
+
+  private:
+    struct FftData;
+
+    const SurfaceGrid          grid;
+    const double               shear_modulus;
+    const double               poisson_ratio;
+    std::vector<unsigned int>  components;
+    dealii::FullMatrix<double> dense;
+    std::unique_ptr<FftData>   fft;
+
+    void setup_fft();
+    void vmult_fft(Vector<double> &u, const Vector<double> &t) const;
+  };
+} // namespace dualcontact

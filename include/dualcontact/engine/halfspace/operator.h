@@ -1,0 +1,62 @@
+#pragma once
+
+/**
+ * @file
+ * @brief The half-space engine's SurfaceOperator: the influence matrix [B]
+ * seen in each cell's contact frame, compliance = F^T B F (F the frames),
+ * stiffness by conjugate gradients on it. A field with the normal component
+ * alone uses the first column of F; when every c is -e3 only the z block
+ * of [B] is built.
+ */
+
+#include <dualcontact/contact/constraint.h>
+#include <dualcontact/engine/halfspace/influence_operator.h>
+#include <dualcontact/engine/surface_operator.h>
+
+#include <array>
+#include <memory>
+
+namespace dualcontact
+{
+  class HalfSpaceOperator : public SurfaceOperator
+  {
+  public:
+    /**
+     * @p constraint: c at every cell; @p n_components: how many the contact
+     * law needs (1: normal only, 3: with the tangential ones).
+     */
+    HalfSpaceOperator(const SurfaceGrid &grid, double shear_modulus, double poisson_ratio,
+                      const ContactConstraint &constraint, unsigned int n_components, bool use_fft);
+
+    unsigned int n_points() const override { return grid.n_cells(); }
+    unsigned int max_components() const override { return matrix->n_components() == 3 ? 3 : 1; }
+    void         compliance(const SurfaceField &t, SurfaceField &u) override;
+    void         stiffness(const SurfaceField &u, SurfaceField &t) override;
+    const Vector<double> &point_areas() const override { return areas; }
+
+    /** @brief The traction directions may change with the stamp position. */
+    void set_directions(const std::vector<Tensor<1, 3>> &directions);
+
+    /**
+     * @brief Surface displacement components u_x, u_y, u_z (x3 into the body)
+     * under the traction @p t; tangential ones are zero when only the normal
+     * block is modelled.
+     */
+    std::array<Vector<double>, 3> displacement(const SurfaceField &t) const;
+
+    const InfluenceOperator &influence() const { return *matrix; }
+
+    /** @brief Total CG iterations spent in stiffness(). */
+    unsigned int cg_iterations = 0;
+
+  private:
+    const SurfaceGrid                        grid;
+    std::unique_ptr<InfluenceOperator>       matrix;
+    std::vector<std::array<Tensor<1, 3>, 3>> frames;
+    Vector<double>                           areas;
+    mutable Vector<double>                   traction, response;
+
+    /** The Cartesian traction blocks of [B]'s components from a frame field. */
+    void to_traction(const SurfaceField &t) const;
+  };
+} // namespace dualcontact

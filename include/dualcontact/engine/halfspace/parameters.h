@@ -1,0 +1,43 @@
+#pragma once
+
+/**
+ * @file
+ * @brief Body/Half-space: the square grid that carries [B].
+ */
+
+#include <dualcontact/base/choice.h>
+#include <dualcontact/base/input_error.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+namespace dualcontact
+{
+  enum class InfluenceApplication
+  {
+    automatic, ///< dense for M <= 8, fft otherwise
+    dense,
+    fft
+  };
+  inline const Choices<InfluenceApplication> influence_application_choices{
+    {{"automatic", InfluenceApplication::automatic},
+     {"dense", InfluenceApplication::dense},
+     {"fft", InfluenceApplication::fft}}};
+
+  struct HalfSpaceParameters
+  {
+    double               grid_side; ///< l [L]
+    unsigned int         grid_cells; ///< M
+    InfluenceApplication influence_application;
+
+    /** @brief Whether [B] is applied by FFT on this grid. */
+    bool use_fft() const
+    {
+      return influence_application == InfluenceApplication::fft ||
+             (influence_application == InfluenceApplication::automatic && grid_cells > 8);
+    }
+
+    /** @brief Declared inside subsection Body. */
+    static void declare(dealii::ParameterHandler &prm);
+    void        parse(dealii::ParameterHandler &prm, const EntryLocator &locate);
+  };
+} // namespace dualcontact

@@ -1,0 +1,61 @@
+#pragma once
+
+/**
+ * @file
+ * @brief The elastic body as seen from its candidate contact surface S_c.
+ *
+ * Both engines answer the same two questions about surface fields at the
+ * contact points, components in each point's contact frame
+ * (contact/constraint.h: normal c, tangents t1, t2):
+ *  - compliance: the traction given, which displacement does the body show?
+ *    (the Green's operator k{p} of (1.4); Neumann-to-Dirichlet)
+ *  - stiffness: the displacement prescribed, which traction results?
+ *    (the inverse, (2.3); Dirichlet-to-Neumann). With the normal component
+ *    alone the tangential traction is zero, as (2.3) asks.
+ * A field with only the normal component is the normal block of the same
+ * map, not another code path. The primal iteration needs the first, the
+ * dual the second; the loop that drives them is the same.
+ */
+
+#include <dualcontact/contact/surface_field.h>
+
+#include <stdexcept>
+
+namespace dualcontact
+{
+  /** @brief Surface-to-surface maps of an elastic body. */
+  class SurfaceOperator
+  {
+  public:
+    virtual ~SurfaceOperator() = default;
+
+    /** @brief Number of contact points (cells of the grid, or surface nodes). */
+    virtual unsigned int n_points() const = 0;
+
+    /** @brief The most components per point the operator maps (1 or 3). */
+    virtual unsigned int max_components() const = 0;
+
+    /** @brief u = compliance(t). Linear, symmetric positive definite. */
+    virtual void compliance(const SurfaceField &t, SurfaceField &u) = 0;
+
+    /**
+     * @brief t = stiffness(u), the inverse of compliance. @p t holds a
+     * starting guess on entry (warm start).
+     */
+    virtual void stiffness(const SurfaceField &u, SurfaceField &t) = 0;
+
+    /** @brief Area of each contact point's share of S_c [L^2]. */
+    virtual const Vector<double> &point_areas() const = 0;
+
+    /** @brief Number of compliance/stiffness applications so far, and their time. */
+    unsigned int n_applications      = 0;
+    double       application_seconds = 0;
+  };
+
+  /** @brief Thrown when a linear solve inside an operator fails. */
+  class LinearSolverFailure : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+} // namespace dualcontact

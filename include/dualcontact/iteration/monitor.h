@@ -1,0 +1,70 @@
+#pragma once
+
+/**
+ * @file
+ * @brief The convergence monitor: measures each iterate (history.csv), applies
+ * the stopping rule, and the divergence checks, each switchable
+ * (iteration/parameters.h). It looks at the normal traction p in every form,
+ * so the tolerance means the same for primal and dual.
+ */
+
+#include <dualcontact/contact/surface_state.h>
+#include <dualcontact/iteration/parameters.h>
+
+#include <optional>
+#include <string>
+
+namespace dualcontact
+{
+  /** @brief How a run ended. */
+  struct IterationResult
+  {
+    bool         converged = false;
+    bool         diverged  = false;
+    /** "local", "global change", "global norm change", "iteration cap" or "diverged: ...". */
+    std::string  stop_reason;
+    unsigned int iterations  = 0;
+    double       last_change = 0; ///< the stopping rule's measure at the end
+  };
+
+  /** @brief Per-iteration measures (history.csv). */
+  struct IterationRecord
+  {
+    unsigned int iteration; ///< N; 0 is the initial iterate
+    double       pressure_norm; ///< ||p|| = sum |p|
+    double       max_change; ///< max |p^N - p^{N-1}| over points and components (0 for N = 0)
+    double       sum_change; ///< sum |p^N - p^{N-1}|
+    unsigned int points_in_contact;
+  };
+
+  class ConvergenceMonitor
+  {
+  public:
+    /** @p monotone_scheme: see Scheme::monotone(), the oscillation check depends on it. */
+    ConvergenceMonitor(const MonitorSettings &settings, bool monotone_scheme);
+
+    /** @brief Begin a run at iterate @p N (numbered on across load steps): its record. */
+    IterationRecord start(unsigned int N, const SurfaceState &state);
+
+    /** @brief The record of iterate @p N, its change taken against the last one kept. */
+    IterationRecord measure(unsigned int N, const SurfaceState &state) const;
+
+    /**
+     * @brief After @p n steps of this run, with the record just measured: how
+     * the run ends, or nothing to go on.
+     */
+    std::optional<IterationResult> judge(unsigned int n, const IterationRecord &record,
+                                         const SurfaceState &state);
+
+  private:
+    const MonitorSettings settings;
+    const bool            monotone;
+    Vector<double>        previous_traction;
+    IterationRecord       previous{};
+    double                first_change = 0, lowest_change = 0;
+    unsigned int          without_progress = 0;
+
+    double                     rule_measure(const IterationRecord &record) const;
+    std::optional<std::string> divergence(unsigned int n, const IterationRecord &record);
+  };
+} // namespace dualcontact

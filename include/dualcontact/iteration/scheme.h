@@ -1,0 +1,63 @@
+#pragma once
+
+/**
+ * @file
+ * @brief A difference scheme for the paper's "differential equation"
+ * p' = P{Phi(k{p})} (Section 3): how x^{N+1} follows from x^N and r(x^N).
+ * The first-order scheme is the paper's update (1.3)/(2.4). Each scheme is
+ * one file in source/iteration/, registered in register.cc; the driver
+ * knows nothing but this interface.
+ */
+
+#include <dualcontact/base/registry.h>
+#include <dualcontact/contact/formulation.h>
+
+#include <memory>
+
+namespace dualcontact
+{
+  class Scheme
+  {
+  public:
+    virtual ~Scheme() = default;
+
+    /**
+     * @brief The scheme's largest stable step as a multiple of 2 / lambda_max
+     * (what 'fraction of stable limit' multiplies).
+     */
+    virtual double stable_step_factor() const = 0;
+
+    /**
+     * @brief True when the change |x^{N+1} - x^N| of a stable run never grows
+     * (first order: the projected step is an averaged map); the monitor's
+     * oscillation check depends on it.
+     */
+    virtual bool monotone() const = 0;
+
+    /** @brief Begin a run at @p x (forgets any momentum). */
+    virtual void start(const SurfaceField &x) = 0;
+
+    /** @brief x <- x^{N+1}, given x = x^N and @p r = r(x^N), with step @p rho. */
+    virtual void advance(const Formulation &form, double rho, const SurfaceField &r,
+                         SurfaceField &x) = 0;
+  };
+
+  /**
+   * @brief y = P(x - rho r): the paper's projected step, shared by the
+   * schemes (the accelerated one takes it from an extrapolated point).
+   */
+  inline void projected_step(const Formulation &form, const double rho, const SurfaceField &x,
+                             const SurfaceField &r, SurfaceField &y)
+  {
+    y = x;
+    Vector<double>       &v = y.values();
+    const Vector<double> &g = r.values();
+    for (unsigned int i = 0; i < v.size(); ++i)
+      v[i] -= rho * g[i];
+    form.project(y);
+  }
+
+  using SchemeRegistry = Registry<Scheme>;
+
+  const SchemeRegistry &scheme_registry();
+} // namespace dualcontact

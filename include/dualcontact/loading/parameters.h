@@ -1,0 +1,35 @@
+#pragma once
+
+/**
+ * @file
+ * @brief The Loading subsection: the stamp driven by its approach delta, or
+ * by the total normal force (an outer loop on delta, loading/force_control.h).
+ */
+
+#include <dualcontact/base/choice.h>
+#include <dualcontact/base/input_error.h>
+
+#include <deal.II/base/parameter_handler.h>
+
+namespace dualcontact
+{
+  enum class LoadingMode
+  {
+    depth,
+    force
+  };
+  inline const Choices<LoadingMode> loading_mode_choices{
+    {{"depth", LoadingMode::depth}, {"force", LoadingMode::force}}};
+
+  struct LoadingParameters
+  {
+    LoadingMode  mode;
+    double       depth; ///< delta: approach of the stamp [L]
+    double       force; ///< total normal force, for mode = force [S L^2]
+    double       force_tolerance; ///< relative tolerance on the force
+    unsigned int max_load_steps; ///< outer iterations on delta
+
+    static void declare(dealii::ParameterHandler &prm);
+    void        parse(dealii::ParameterHandler &prm, const EntryLocator &locate);
+  };
+} // namespace dualcontact

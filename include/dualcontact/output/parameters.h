@@ -1,0 +1,25 @@
+#pragma once
+
+/**
+ * @file
+ * @brief The Output subsection: where results go and which are written.
+ */
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+#include <vector>
+
+namespace dualcontact
+{
+  struct OutputParameters
+  {
+    std::string               directory; ///< empty: output/<scene name>
+    std::vector<unsigned int> profile_iterations; ///< iterations whose profiles are kept
+    bool                      write_vtu;
+    bool                      print_timings;
+
+    static void declare(dealii::ParameterHandler &prm);
+    void        parse(dealii::ParameterHandler &prm);
+  };
+} // namespace dualcontact

@@ -1,0 +1,71 @@
+#pragma once
+
+/**
+ * @file
+ * @brief What is made of a finished run: each postprocessor adds its keys to
+ * summary.json, may write files, and gives its lines for the screen. They run
+ * in the order make_postprocessors() lists them, on every rank (some need
+ * collective work); files are written by rank 0 unless the engine writes a
+ * piece on every rank.
+ */
+
+#include <dualcontact/engine/engine.h>
+#include <dualcontact/iteration/monitor.h>
+#include <dualcontact/postprocess/closed_forms.h>
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dualcontact
+{
+  /** @brief How the contact solve went. */
+  struct RunOutcome
+  {
+    IterationResult result; ///< of the last inner iteration, or the force loop's verdict
+    unsigned int    iterations = 0; ///< over all load steps
+    unsigned int    load_steps = 1;
+    double          depth      = 0;
+    double          step       = 0; ///< rho as used
+    std::string     failure; ///< a linear solver's message, empty if none failed
+    double          contact_solve_seconds = 0;
+    std::chrono::steady_clock::time_point started; ///< when the run began
+  };
+
+  /** @brief Everything a postprocessor may look at. */
+  struct RunContext
+  {
+    const SceneParameters   &scene;
+    ContactEngine           &engine;
+    const Stamp             &stamp;
+    const SurfaceState      &state;
+    const ContactConstraint &constraint;
+    const RunOutcome        &outcome;
+    const std::string       &directory;
+    bool                     root;
+    MPI_Comm                 communicator;
+  };
+
+  /**
+   * @brief Hertz's answer for this scene, if it has one: a curved stamp or a
+   * curved body (1/R = 1/R_stamp + 1/R_body), in 3D; at the prescribed force
+   * when the force is prescribed, else at the depth reached.
+   */
+  std::optional<ClosedForms::Hertz> hertz_reference(const RunContext &context);
+
+  class Postprocessor
+  {
+  public:
+    virtual ~Postprocessor() = default;
+    /** @brief Add keys to @p summary; return the lines for the screen. */
+    virtual std::vector<std::string> execute(const RunContext &context, Summary &summary) = 0;
+  };
+
+  /** @brief Every postprocessor, in the order their lines appear. */
+  std::vector<std::unique_ptr<Postprocessor>> make_postprocessors();
+
+  /** @brief @p v with @p digits significant digits, as the screen shows numbers. */
+  std::string format_number(double v, int digits = 6);
+} // namespace dualcontact

@@ -1,0 +1,109 @@
+#include <dualcontact/contact/formulation.h>
+
+#include <algorithm>
+
+namespace dualcontact
+{
+  Formulation::Formulation(SurfaceOperator &body, const ContactLaw &law,
+                           const Vector<double> &gap)
+    : surface(body)
+    , law(law)
+    , gap(gap)
+  {}
+
+  void Formulation::classify(const std::vector<bool> &in_contact)
+  {
+    current.sets = law.classify(current, in_contact);
+  }
+
+  namespace
+  {
+    /** Iterate on the traction, (1.3). */
+    class Primal : public Formulation
+    {
+    public:
+      Primal(SurfaceOperator &body, const ContactLaw &law, const Vector<double> &gap)
+        : Formulation(body, law, gap)
+        , zero(gap.size())
+      {}
+
+      void initial_iterate(const double pressure, SurfaceField &x) const override
+      {
+        x.reinit(n_points(), n_components());
+        for (unsigned int k = 0; k < n_points(); ++k)
+          x(k, 0) = -pressure; // the paper's p^0 = 1, compressive
+      }
+
+      void evaluate(const SurfaceField &p, SurfaceField &r) override
+      {
+        current.traction = p;
+        surface.compliance(p, current.displacement);
+        r = current.displacement;
+        std::vector<bool> in_contact(n_points());
+        for (unsigned int k = 0; k < n_points(); ++k)
+          {
+            r(k, 0) -= gap[k];
+            in_contact[k] = p(k, 0) < 0;
+          }
+        classify(in_contact);
+      }
+
+      void apply_linear(const SurfaceField &v, SurfaceField &out) override
+      {
+        surface.compliance(v, out);
+      }
+
+    private:
+      Vector<double>        zero;
+      const Vector<double> &normal_bound() const override { return zero; }
+    };
+
+    /** Iterate on the displacement, (2.4). */
+    class Dual : public Formulation
+    {
+    public:
+      using Formulation::Formulation;
+
+      void initial_iterate(double, SurfaceField &x) const override
+      {
+        // The stamp's own surface where it overlaps the undeformed body, zero
+        // elsewhere: admissible, and it needs no solve (nor the primal system).
+        x.reinit(n_points(), n_components());
+        for (unsigned int k = 0; k < n_points(); ++k)
+          x(k, 0) = std::min(gap[k], 0.);
+      }
+
+      void evaluate(const SurfaceField &w, SurfaceField &r) override
+      {
+        current.displacement = w;
+        if (warm_start.n_points() != w.n_points())
+          warm_start.reinit(w.n_points(), w.n_components());
+        surface.stiffness(w, warm_start);
+        current.traction = warm_start;
+        r                = warm_start;
+        std::vector<bool> in_contact(n_points());
+        for (unsigned int k = 0; k < n_points(); ++k)
+          in_contact[k] = w(k, 0) >= gap[k];
+        classify(in_contact);
+      }
+
+      void apply_linear(const SurfaceField &v, SurfaceField &out) override
+      {
+        out.reinit(v.n_points(), v.n_components());
+        surface.stiffness(v, out);
+      }
+
+    private:
+      SurfaceField          warm_start;
+      const Vector<double> &normal_bound() const override { return gap; }
+    };
+  } // namespace
+
+  std::unique_ptr<Formulation> make_formulation(const Algorithm algorithm, SurfaceOperator &body,
+                                                const ContactLaw &law, const Vector<double> &gap)
+  {
+    if (algorithm == Algorithm::dual)
+      return std::make_unique<Dual>(body, law, gap);
+    return std::make_unique<Primal>(body, law, gap);
+  }
+} // namespace dualcontact

@@ -1,0 +1,208 @@
+#include <dualcontact/engine/fem/elastic_solver.h>
+#include <dualcontact/engine/fem/elasticity.h>
+#include <dualcontact/engine/surface_operator.h>
+
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/sparsity_tools.h>
+
+#include <Epetra_MultiVector.h>
+#include <Teuchos_ParameterList.hpp>
+
+#include <iomanip>
+#include <sstream>
+
+namespace dualcontact
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /** The rigid-body modes at the owned dofs, the null space the AMG needs. */
+    template <int dim>
+    std::vector<std::vector<double>> rigid_body_modes(const FemDiscretization<dim> &space)
+    {
+      std::map<types::global_dof_index, Point<dim>> support;
+      DoFTools::map_dofs_to_support_points(space.mapping, space.dof_handler, support);
+      const unsigned int               n_modes = dim == 3 ? 6 : 3;
+      std::vector<std::vector<double>> modes(n_modes, std::vector<double>(space.owned.n_elements()));
+      std::vector<types::global_dof_index> dofs(space.fe.n_dofs_per_cell());
+      for (const auto &cell : space.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_indices(dofs);
+            for (unsigned int i = 0; i < dofs.size(); ++i)
+              if (space.owned.is_element(dofs[i]))
+                {
+                  const unsigned    c = space.fe.system_to_component_index(i).first;
+                  const unsigned    l = space.owned.index_within_set(dofs[i]);
+                  const Point<dim> &x = support[dofs[i]];
+                  modes[c][l]         = 1.;
+                  if (dim == 2)
+                    modes[2][l] = (c == 0 ? -x[1] : x[0]);
+                  else
+                    {
+                      // rotations about x3, x1, x2
+                      const double r[3][3] = {{-x[1], x[0], 0}, {0, -x[2], x[1]}, {x[2], 0, -x[0]}};
+                      for (unsigned m = 0; m < 3; ++m)
+                        modes[3 + m][l] = r[m][c];
+                    }
+                }
+          }
+      return modes;
+    }
+
+    /** Trilinos's own message from a deal.II exception, on one line. */
+    std::string brief_message(const ExceptionBase &e)
+    {
+      std::string text = e.what();
+      const auto  info = text.find("Additional information:");
+      if (info != std::string::npos)
+        text = text.substr(info + std::string("Additional information:").size());
+      std::istringstream words(text);
+      std::string        word, brief;
+      while (words >> word && word.rfind("----", 0) != 0 && word != "Stacktrace:")
+        brief += (brief.empty() ? "" : " ") + word;
+      return brief;
+    }
+  } // namespace
+
+  template <int dim>
+  ElasticSystem<dim>::ElasticSystem(const FemDiscretization<dim>     &space,
+                                    const AffineConstraints<double> &c,
+                                    const FiniteElementParameters   &parameters,
+                                    TimerOutput                     &timer)
+    : space(space)
+    , parameters(parameters)
+    , timer(timer)
+  {
+    TimerOutput::Scope scope(timer, "fem: matrices and preconditioners");
+    constraints.copy_from(c);
+    assemble();
+    if (parameters.linear_solver == LinearSolver::direct)
+      {
+        static SolverControl control;
+        direct = std::make_unique<TrilinosWrappers::SolverDirect>(
+          control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
+        direct->initialize(matrix);
+      }
+    else
+      setup_amg();
+    x.reinit(space.owned, space.comm);
+    residual.reinit(space.owned, space.comm);
+  }
+
+  template <int dim>
+  ElasticSystem<dim>::~ElasticSystem() = default;
+
+  template <int dim>
+  void ElasticSystem<dim>::assemble()
+  {
+    DynamicSparsityPattern dsp(space.relevant);
+    DoFTools::make_sparsity_pattern(space.dof_handler, dsp, constraints, false);
+    SparsityTools::distribute_sparsity_pattern(dsp, space.owned, space.comm, space.relevant);
+    matrix.reinit(space.owned, space.owned, dsp, space.comm);
+
+    const QGauss<dim> quadrature(space.fe.degree + 1);
+    FEValues<dim>     fv(space.mapping, space.fe, quadrature, update_gradients | update_JxW_values);
+    std::vector<types::global_dof_index> dofs(space.fe.n_dofs_per_cell());
+    FullMatrix<double>                   k;
+    for (const auto &cell : space.dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fv.reinit(cell);
+          elastic_cell_matrix(fv, space.shear_modulus, space.poisson_ratio, k);
+          cell->get_dof_indices(dofs);
+          constraints.distribute_local_to_global(k, dofs, matrix);
+        }
+    matrix.compress(VectorOperation::add);
+  }
+
+  template <int dim>
+  void ElasticSystem<dim>::setup_amg()
+  {
+    TrilinosWrappers::PreconditionAMG::AdditionalData data;
+    data.elliptic              = true;
+    data.higher_order_elements = space.fe.degree > 1;
+    data.smoother_sweeps       = 2;
+    data.aggregation_threshold = 0.02;
+    Teuchos::ParameterList              list;
+    std::unique_ptr<Epetra_MultiVector> unused;
+    data.set_parameters(list, unused, matrix);
+    // deal.II 9.4 passes only constant modes; elasticity wants the
+    // rotations too, so the null space is handed to ML directly.
+    const auto modes = rigid_body_modes(space);
+    null_space = std::make_unique<Epetra_MultiVector>(matrix.trilinos_matrix().RowMap(), modes.size());
+    for (unsigned m = 0; m < modes.size(); ++m)
+      for (unsigned l = 0; l < space.owned.n_elements(); ++l)
+        (*null_space)[m][l] = modes[m][l];
+    list.set("null space: type", "pre-computed");
+    list.set("null space: dimension", int(modes.size()));
+    list.set("null space: vectors", null_space->Values());
+    amg.initialize(matrix, list);
+  }
+
+  template <int dim>
+  void ElasticSystem<dim>::run_solver(const TrilinosWrappers::MPI::Vector &rhs, SolverControl &control)
+  {
+    if (rhs.l2_norm() == 0)
+      x = 0;
+    else if (direct)
+      direct->solve(x, rhs);
+    else
+      {
+        // Warm start from the last solution, unless it is a worse guess
+        // than zero (after the step estimate, or when the load drops by
+        // orders of magnitude): the tolerance is relative to the
+        // right-hand side, and a start far above it asks CG for more
+        // digits than double precision holds.
+        if (matrix.residual(residual, x, rhs) >= rhs.l2_norm())
+          x = 0;
+        TrilinosWrappers::SolverCG cg(control);
+        cg.solve(matrix, x, rhs, amg);
+      }
+  }
+
+  template <int dim>
+  void ElasticSystem<dim>::solve(const TrilinosWrappers::MPI::Vector &rhs, SolveStatistics &stats)
+  {
+    TimerOutput::Scope scope(timer, "fem: elastic solves");
+    Timer              clock;
+    SolverControl      control(parameters.max_linear_iterations,
+                               std::max(parameters.linear_tolerance * rhs.l2_norm(), 1e-300));
+    try
+      {
+        run_solver(rhs, control);
+      }
+    catch (const SolverControl::NoConvergence &e)
+      {
+        std::ostringstream message;
+        message << std::setprecision(3) << "the elastic solve (CG with AMG) did not converge in "
+                << e.last_step << " iterations: residual " << e.last_residual << " against "
+                << control.tolerance()
+                << " (raise Body/Finite element/Maximum linear iterations, or use "
+                   "Linear solver = direct)";
+        throw LinearSolverFailure(message.str());
+      }
+    catch (const ExceptionBase &e)
+      {
+        // Trilinos reports its own failures (AztecOO's loss of precision,
+        // Amesos's singular matrix) as deal.II exceptions: the same stop.
+        throw LinearSolverFailure("the elastic solve failed in Trilinos: " + brief_message(e) +
+                                  " (a loss of precision means Body/Finite element/"
+                                  "Linear solver tolerance asks for more than double "
+                                  "precision holds)");
+      }
+    constraints.distribute(x);
+    if (stats.n_solves == 0)
+      stats.first_solve_seconds = clock.wall_time();
+    stats.linear_iterations += control.last_step();
+    ++stats.n_solves;
+  }
+
+  template class ElasticSystem<2>;
+  template class ElasticSystem<3>;
+} // namespace dualcontact

@@ -1,0 +1,41 @@
+#include <dualcontact/engine/fem/elasticity.h>
+
+namespace dualcontact
+{
+  using namespace dealii;
+
+  template <int dim>
+  void elastic_cell_matrix(const FEValues<dim> &fv, const double G, const double nu,
+                           FullMatrix<double> &k)
+  {
+    const unsigned int               n      = fv.dofs_per_cell;
+    const double                     lambda = lame_lambda(G, nu);
+    const FEValuesExtractors::Vector u(0);
+    std::vector<SymmetricTensor<2, dim>> eps(n);
+    std::vector<double>                  div(n);
+    k.reinit(n, n);
+    for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
+      {
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            eps[i] = fv[u].symmetric_gradient(i, q);
+            div[i] = trace(eps[i]);
+          }
+        for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int j = 0; j < n; ++j)
+            k(i, j) += (lambda * div[i] * div[j] + 2 * G * (eps[i] * eps[j])) * fv.JxW(q);
+      }
+  }
+
+  template <int dim>
+  SymmetricTensor<2, dim> stress(const Tensor<2, dim> &grad_u, const double G, const double nu)
+  {
+    const SymmetricTensor<2, dim> eps = symmetrize(grad_u);
+    return 2 * G * eps + lame_lambda(G, nu) * trace(eps) * unit_symmetric_tensor<dim>();
+  }
+
+  template void elastic_cell_matrix<2>(const FEValues<2> &, double, double, FullMatrix<double> &);
+  template void elastic_cell_matrix<3>(const FEValues<3> &, double, double, FullMatrix<double> &);
+  template SymmetricTensor<2, 2> stress<2>(const Tensor<2, 2> &, double, double);
+  template SymmetricTensor<2, 3> stress<3>(const Tensor<2, 3> &, double, double);
+} // namespace dualcontact

@@ -1,0 +1,158 @@
+#include <dualcontact/engine/engine.h>
+#include <dualcontact/engine/fem/surface_operator.h>
+
+#include <algorithm>
+#include <sstream>
+
+namespace dualcontact
+{
+  namespace
+  {
+    /** A finite body meshed with finite elements. */
+    template <int dim>
+    class FemEngine : public ContactEngine
+    {
+    public:
+      explicit FemEngine(const EngineContext &context)
+        : scene(context.scene)
+        , stamp(context.stamp)
+        , timer(context.timer)
+        , fem(make_body(context))
+      {
+        // The greatest possible contact zone: the part of S_c the stamp can
+        // reach within the gap bound. Only it takes part in the iteration.
+        const auto &fe   = scene.body.fe;
+        const auto  keep = constraint_for(scene.loading.depth).within(fe.contact_zone_gap);
+        if (keep.empty())
+          throw entry_error(context.locate, "Body/Finite element/Contact zone gap",
+                            "the stamp cannot touch the contact surface: no point of S_c is within " +
+                              std::to_string(fe.contact_zone_gap) + " of it");
+        fem->restrict_contact_points(keep);
+        symmetry = fe.symmetry == Symmetry::quarter ? 4. : fe.symmetry == Symmetry::half ? 2. : 1.;
+        if (dim == 2 && symmetry > 1)
+          symmetry = 2.;
+      }
+
+      std::string name() const override { return "fem"; }
+      std::string describe() const override
+      {
+        std::ostringstream s;
+        s << scene.body.model << " (" << dim << "d), Q" << scene.body.fe.degree << ", "
+          << fem->n_dofs() << " dofs, " << fem->n_points() << " contact nodes";
+        return s.str();
+      }
+      SurfaceOperator &body() override { return *fem; }
+
+      ContactConstraint constraint_at(const double depth) override
+      {
+        ContactConstraint c = constraint_for(depth);
+        fem->set_directions(c.direction);
+        return c;
+      }
+
+      double symmetry_factor() const override { return symmetry; }
+      bool   plane_strain() const override { return dim == 2; }
+      double contact_surface_radius() const override
+      {
+        return scene.body.fe.shape->contact_surface_radius();
+      }
+
+      double at_centre(const Vector<double> &field) const override
+      {
+        const auto &p    = fem->surface().points();
+        unsigned    best = 0;
+        for (unsigned k = 1; k < p.size(); ++k)
+          if (lateral_distance(p[k]) < lateral_distance(p[best]))
+            best = k;
+        return field[best];
+      }
+
+      Columns profile(const SurfaceState &state, const ContactConstraint &c) override
+      {
+        const auto               &p = fem->surface().points();
+        std::vector<unsigned int> line;
+        for (unsigned k = 0; k < p.size(); ++k)
+          if (dim == 2 || std::abs(p[k][1]) < 1e-8 * (1 + std::abs(p[k][0])))
+            line.push_back(k);
+        std::sort(line.begin(), line.end(), [&](unsigned a, unsigned b) { return p[a][0] < p[b][0]; });
+        std::vector<double> x, x3, pressure, w, gap;
+        for (const unsigned k : line)
+          {
+            x.push_back(p[k][0]);
+            x3.push_back(p[k][2]);
+            pressure.push_back(0. - state.traction(k, 0));
+            w.push_back(state.displacement(k, 0));
+            gap.push_back(c.gap[k]);
+          }
+        return Columns{{"x", x}, {"x3", x3}, {"pressure", pressure}, {"w", w}, {"gap", gap}};
+      }
+
+      void write_fields(const std::string &dir, const SurfaceState &state,
+                        const ContactConstraint &c) override
+      {
+        fem->write_fields(dir, state.pressure(), c.gap, state.sets.contact_indicator());
+      }
+      bool fields_on_every_rank() const override { return true; }
+
+      void add_to_summary(Summary &summary) const override
+      {
+        const SolveStatistics &s = fem->statistics();
+        summary.add("dimension", long(dim));
+        summary.add("degree", long(scene.body.fe.degree));
+        summary.add("dofs", long(fem->n_dofs()));
+        summary.add("contact_nodes", long(fem->n_points()));
+        summary.add("linear_solver", linear_solver_choices.name(scene.body.fe.linear_solver));
+        summary.add("setup_seconds", section_seconds(timer, "fem: setup"));
+        summary.add("assembly_seconds", section_seconds(timer, "fem: matrices and preconditioners"));
+        summary.add("solve_seconds", section_seconds(timer, "fem: elastic solves"));
+        summary.add("first_solve_seconds", s.first_solve_seconds);
+        summary.add("elastic_solves", long(s.n_solves));
+        summary.add("linear_iterations", long(s.linear_iterations));
+        summary.add("symmetry_factor", symmetry);
+      }
+
+      std::string timing_line() const override
+      {
+        const SolveStatistics &s = fem->statistics();
+        std::ostringstream     o;
+        o << "setup " << section_seconds(timer, "fem: setup") << " s, matrices and AMG "
+          << section_seconds(timer, "fem: matrices and preconditioners") << " s, " << s.n_solves
+          << " elastic solves " << section_seconds(timer, "fem: elastic solves") << " s ("
+          << s.linear_iterations << " CG iterations)";
+        return o.str();
+      }
+
+    private:
+      const SceneParameters                    &scene;
+      const Stamp                              &stamp;
+      dealii::TimerOutput                      &timer;
+      std::unique_ptr<FemSurfaceOperator<dim>> fem;
+      double                                    symmetry = 1;
+
+      static std::unique_ptr<FemSurfaceOperator<dim>> make_body(const EngineContext &context)
+      {
+        dealii::TimerOutput::Scope scope(context.timer, "fem: setup");
+        const auto &body = context.scene.body;
+        return std::make_unique<FemSurfaceOperator<dim>>(
+          body.fe, MeshContext{context.scene_file, context.locate, body.fe.symmetry},
+          context.communicator, context.scene.material.shear_modulus,
+          context.scene.material.poisson_ratio, context.timer);
+      }
+
+      static double lateral_distance(const Point<3> &x) { return std::hypot(x[0], x[1]); }
+
+      ContactConstraint constraint_for(const double depth) const
+      {
+        const auto &s = fem->surface();
+        return make_contact_constraint(s.points(), s.normals(), stamp, depth, scene.contact.condition);
+      }
+    };
+  } // namespace
+
+  std::unique_ptr<ContactEngine> make_fem_engine(const EngineContext &context)
+  {
+    if (context.scene.body.fe.dimension == 2)
+      return std::make_unique<FemEngine<2>>(context);
+    return std::make_unique<FemEngine<3>>(context);
+  }
+} // namespace dualcontact

@@ -1,0 +1,65 @@
+#include <dualcontact/engine/fem/mesh.h>
+
+#include <deal.II/distributed/shared_tria.h>
+#include <deal.II/distributed/tria.h>
+
+namespace dualcontact
+{
+  using namespace dealii;
+
+  namespace
+  {
+    template <int dim>
+    void refine_toward_stamp(Triangulation<dim> &tria, const FiniteElementParameters &fe)
+    {
+      tria.refine_global(fe.global_refinements);
+      // p4est refines what each rank flags on its own cells; a shared mesh
+      // must be flagged the same on every rank, so all its cells are looked at.
+      const bool distributed =
+        dynamic_cast<const parallel::distributed::Triangulation<dim> *>(&tria) != nullptr;
+      for (unsigned int level = 0; level < fe.local_refinements; ++level)
+        {
+          for (const auto &cell : tria.active_cell_iterators())
+            if ((cell->is_locally_owned() || !distributed) &&
+                cell->center().norm() < fe.refinement_radius + 0.5 * cell->diameter())
+              cell->set_refine_flag();
+          tria.execute_coarsening_and_refinement();
+        }
+    }
+  } // namespace
+
+  template <int dim>
+  std::unique_ptr<parallel::TriangulationBase<dim>>
+  make_body_mesh(const FiniteElementParameters &fe, const MeshContext &context, MPI_Comm comm)
+  {
+    const BodyShape &shape = *fe.shape;
+    std::unique_ptr<parallel::TriangulationBase<dim>> tria;
+    if (shape.imported())
+      {
+        // An imported mesh is kept whole on every rank and partitioned by METIS.
+        auto shared = std::make_unique<parallel::shared::Triangulation<dim>>(
+          comm, Triangulation<dim>::limit_level_difference_at_vertices,
+          /*allow_artificial_cells=*/true, parallel::shared::Triangulation<dim>::partition_metis);
+        shape.make_coarse_mesh(*shared, context);
+        tria = std::move(shared);
+      }
+    else
+      {
+        // The coarse mesh is made serially, then handed to p4est.
+        Triangulation<dim> coarse;
+        shape.make_coarse_mesh(coarse, context);
+        auto distributed = std::make_unique<parallel::distributed::Triangulation<dim>>(
+          comm, Triangulation<dim>::limit_level_difference_at_vertices);
+        distributed->copy_triangulation(coarse);
+        shape.attach_manifolds(*distributed);
+        tria = std::move(distributed);
+      }
+    refine_toward_stamp(*tria, fe);
+    return tria;
+  }
+
+  template std::unique_ptr<parallel::TriangulationBase<2>>
+  make_body_mesh<2>(const FiniteElementParameters &, const MeshContext &, MPI_Comm);
+  template std::unique_ptr<parallel::TriangulationBase<3>>
+  make_body_mesh<3>(const FiniteElementParameters &, const MeshContext &, MPI_Comm);
+} // namespace dualcontact

@@ -1,0 +1,155 @@
+#include <dualcontact/engine/fem/field_output.h>
+#include <dualcontact/engine/fem/surface_operator.h>
+
+#include <deal.II/base/timer.h>
+
+namespace dualcontact
+{
+  using namespace dealii;
+
+  namespace
+  {
+    template <int dim>
+    ContactSurface<dim> checked_surface(const FemDiscretization<dim> &space,
+                                        const BodyConstraints<dim>   &constraints,
+                                        const EntryLocator           &locate)
+    {
+      ContactSurface<dim> surface(space, constraints.without_contact());
+      if (surface.size() == 0)
+        throw entry_error(locate, "Body/Model",
+                          "the body has no free node on its contact boundary (boundary id " +
+                            std::to_string(BoundaryId::contact) + " after import)");
+      return surface;
+    }
+  } // namespace
+
+  template <int dim>
+  FemSurfaceOperator<dim>::FemSurfaceOperator(const FiniteElementParameters &parameters,
+                                              const MeshContext &context, MPI_Comm comm,
+                                              const double G, const double nu, TimerOutput &timer)
+    : parameters(parameters)
+    , timer(timer)
+    , space(parameters, context, comm, G, nu)
+    , constraints(space)
+    , contact_surface(checked_surface(space, constraints, context.locate))
+    , directions(contact_surface.normals())
+  {
+    surface_cells = std::make_unique<SurfaceCells<dim>>(space, constraints, contact_surface, directions);
+  }
+
+  template <int dim>
+  void FemSurfaceOperator<dim>::restrict_contact_points(const std::vector<unsigned int> &keep)
+  {
+    std::vector<Tensor<1, 3>> kept;
+    for (const unsigned k : keep)
+      kept.push_back(directions[k]);
+    directions = kept;
+    contact_surface.restrict_to(keep);
+    dual.reset(), primal.reset();
+  }
+
+  template <int dim>
+  void FemSurfaceOperator<dim>::set_directions(const std::vector<Tensor<1, 3>> &d)
+  {
+    AssertDimension(d.size(), directions.size());
+    double change = 0;
+    for (unsigned k = 0; k < d.size(); ++k)
+      change = std::max(change, (d[k] - directions[k]).norm());
+    directions = d;
+    // The dual system's matrix carries the directions in its constraints.
+    if (change > 0)
+      dual.reset();
+  }
+
+  template <int dim>
+  void FemSurfaceOperator<dim>::solve(ElasticSystem<dim> &system,
+                                      const TrilinosWrappers::MPI::Vector &rhs)
+  {
+    system.solve(rhs, stats);
+    last_solution.reinit(space.owned, space.relevant, space.comm);
+    last_solution = system.solution();
+  }
+
+  template <int dim>
+  void FemSurfaceOperator<dim>::stiffness(const SurfaceField &w_field, SurfaceField &p_field)
+  {
+    Timer clock;
+    AssertThrow(w_field.n_components() == 1, ExcMessage("the FEM maps the normal component only"));
+    const Vector<double> &w = w_field.values();
+    if (!dual)
+      {
+        AffineConstraints<double> c;
+        constraints.with_contact(c, contact_surface, directions, nullptr);
+        dual = std::make_unique<ElasticSystem<dim>>(space, c, parameters, timer);
+      }
+    // Same lines, new values: the matrix and preconditioner stay.
+    constraints.with_contact(dual->constraints, contact_surface, directions, &w);
+    TrilinosWrappers::MPI::Vector rhs(space.owned, space.comm);
+    surface_cells->add_prescribed_rhs(dual->constraints, rhs);
+    solve(*dual, rhs);
+
+    TrilinosWrappers::MPI::Vector reaction(space.owned, space.comm);
+    surface_cells->reactions(last_solution, constraints.hanging_nodes(), reaction);
+    Vector<double> mine(n_points());
+    for (const unsigned k : contact_surface.owned_points())
+      {
+        const auto &node = contact_surface.relevant_nodes().at(k);
+        double      r    = 0;
+        for (unsigned d = 0; d < dim; ++d)
+          r += reaction[node.dofs[d]] * component_3d<dim>(directions[k], d);
+        mine[k] = r / point_areas()[k];
+      }
+    p_field.reinit(n_points(), 1);
+    p_field.values() = contact_surface.gather(mine);
+    ++n_applications;
+    application_seconds += clock.wall_time();
+  }
+
+  template <int dim>
+  void FemSurfaceOperator<dim>::compliance(const SurfaceField &p_field, SurfaceField &w_field)
+  {
+    Timer clock;
+    AssertThrow(p_field.n_components() == 1, ExcMessage("the FEM maps the normal component only"));
+    const Vector<double> &p = p_field.values();
+    if (!primal)
+      primal = std::make_unique<ElasticSystem<dim>>(space, constraints.without_contact(), parameters, timer);
+    // Nodal forces A_k p_k c_k: the lumped surface mass, as the dual reads them.
+    TrilinosWrappers::MPI::Vector        rhs(space.owned, space.comm);
+    std::vector<types::global_dof_index> node_dofs(dim);
+    Vector<double>                       force(dim);
+    for (const unsigned k : contact_surface.owned_points())
+      {
+        const auto &node = contact_surface.relevant_nodes().at(k);
+        for (unsigned d = 0; d < dim; ++d)
+          {
+            node_dofs[d] = node.dofs[d];
+            force[d]     = point_areas()[k] * p[k] * component_3d<dim>(directions[k], d);
+          }
+        // Through the constraints: a force on a symmetry-fixed component drops out.
+        primal->constraints.distribute_local_to_global(force, node_dofs, rhs);
+      }
+    rhs.compress(VectorOperation::add);
+    solve(*primal, rhs);
+    Vector<double> mine(n_points());
+    for (const unsigned k : contact_surface.owned_points())
+      for (unsigned d = 0; d < dim; ++d)
+        mine[k] += last_solution[contact_surface.relevant_nodes().at(k).dofs[d]] *
+                   component_3d<dim>(directions[k], d);
+    w_field.reinit(n_points(), 1);
+    w_field.values() = contact_surface.gather(mine);
+    ++n_applications;
+    application_seconds += clock.wall_time();
+  }
+
+  template <int dim>
+  void FemSurfaceOperator<dim>::write_fields(const std::string &directory,
+                                             const Vector<double> &pressure,
+                                             const Vector<double> &gap,
+                                             const Vector<double> &contact) const
+  {
+    write_volume_fields(space, contact_surface, last_solution, {pressure, gap, contact}, directory);
+  }
+
+  template class FemSurfaceOperator<2>;
+  template class FemSurfaceOperator<3>;
+} // namespace dualcontact

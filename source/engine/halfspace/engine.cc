@@ -1,0 +1,119 @@
+#include <dualcontact/engine/engine.h>
+#include <dualcontact/engine/halfspace/operator.h>
+#include <dualcontact/output/surface_vtu.h>
+
+#include <sstream>
+
+namespace dualcontact
+{
+  namespace
+  {
+    /** The elastic half-space on its square surface grid. */
+    class HalfSpaceEngine : public ContactEngine
+    {
+    public:
+      explicit HalfSpaceEngine(const EngineContext &context)
+        : scene(context.scene)
+        , stamp(context.stamp)
+        , grid(scene.body.half_space.grid_side, scene.body.half_space.grid_cells)
+        , use_fft(scene.body.half_space.use_fft())
+      {
+        dealii::TimerOutput::Scope scope(context.timer, "half-space: influence operator");
+        for (unsigned int k = 0; k < grid.n_cells(); ++k)
+          points.push_back(grid.centre(k));
+        op = std::make_unique<HalfSpaceOperator>(grid, scene.material.shear_modulus,
+                                                 scene.material.poisson_ratio,
+                                                 constraint_for(scene.loading.depth),
+                                                 scene.contact.law->n_components(), use_fft);
+      }
+
+      std::string name() const override { return "half-space"; }
+      std::string describe() const override
+      {
+        std::ostringstream s;
+        s << "half-space, " << grid.cells_per_side() << " x " << grid.cells_per_side()
+          << " cells, [B] " << (use_fft ? "by FFT" : "dense");
+        return s.str();
+      }
+      SurfaceOperator &body() override { return *op; }
+
+      ContactConstraint constraint_at(const double depth) override
+      {
+        ContactConstraint c = constraint_for(depth);
+        op->set_directions(c.direction);
+        return c;
+      }
+
+      double at_centre(const Vector<double> &field) const override
+      {
+        return grid.sample(field, 0., 0.);
+      }
+
+      Columns profile(const SurfaceState &state, const ContactConstraint &c) override
+      {
+        const auto           u = op->displacement(state.traction);
+        const Vector<double> p = state.pressure();
+        std::vector<double>  x, pressure, ux, uy, uz, gap;
+        for (unsigned int i = 0; i < grid.cells_per_side(); ++i)
+          {
+            const double xi = grid.centre(grid.index(i, 0))[0];
+            x.push_back(xi);
+            pressure.push_back(0. - grid.sample(p, xi, 0.));
+            ux.push_back(grid.sample(u[0], xi, 0.));
+            uy.push_back(grid.sample(u[1], xi, 0.));
+            uz.push_back(grid.sample(u[2], xi, 0.));
+            gap.push_back(grid.sample(c.gap, xi, 0.));
+          }
+        return Columns{{"x", x}, {"pressure", pressure}, {"u_x", ux}, {"u_y", uy}, {"u_z", uz}, {"gap", gap}};
+      }
+
+      void write_fields(const std::string &dir, const SurfaceState &state,
+                        const ContactConstraint &c) override
+      {
+        const auto     u         = op->displacement(state.traction);
+        Vector<double> magnitude = state.pressure();
+        for (auto &v : magnitude)
+          v = 0. - v;
+        const Vector<double> contact = state.sets.contact_indicator();
+        write_surface_vtu(dir + "/surface.vtu", grid,
+                          {{"pressure", &magnitude}, {"u_x", &u[0]}, {"u_y", &u[1]},
+                           {"u_z", &u[2]}, {"gap", &c.gap}, {"contact", &contact}});
+      }
+
+      void add_to_summary(Summary &summary) const override
+      {
+        summary.add("grid_cells_per_side", long(grid.cells_per_side()));
+        summary.add("grid_side", grid.side());
+        summary.add("influence_application", std::string(use_fft ? "fft" : "dense"));
+        summary.add("cg_iterations", long(op->cg_iterations));
+        summary.add("operator_memory_mb", op->influence().memory_consumption() / 1048576.);
+      }
+
+      std::string timing_line() const override
+      {
+        std::ostringstream s;
+        s << op->n_applications << " operator applications of "
+          << 1e3 * op->application_seconds / std::max(1u, op->n_applications) << " ms each";
+        return s.str();
+      }
+
+    private:
+      const SceneParameters             &scene;
+      const Stamp                       &stamp;
+      const SurfaceGrid                  grid;
+      const bool                         use_fft;
+      std::vector<Point<2>>              points;
+      std::unique_ptr<HalfSpaceOperator> op;
+
+      ContactConstraint constraint_for(const double depth) const
+      {
+        return make_contact_constraint(points, stamp, depth, scene.contact.condition);
+      }
+    };
+  } // namespace
+
+  std::unique_ptr<ContactEngine> make_halfspace_engine(const EngineContext &context)
+  {
+    return std::make_unique<HalfSpaceEngine>(context);
+  }
+} // namespace dualcontact

@@ -1,0 +1,180 @@
+#include <dualcontact/engine/halfspace/kernels.h>
+#include <dualcontact/engine/halfspace/influence_operator.h>
+
+#include <fftw3.h>
+
+#include <cstring>
+
+namespace dualcontact
+{
+  /**
+   * Spectra of the kernel blocks on the padded 2M x 2M grid, and the work
+   * arrays and plans reused by every application.
+   */
+  struct InfluenceOperator::FftData
+  {
+    unsigned int n; ///< padded size 2M
+    unsigned int n_complex; ///< n * (n/2 + 1)
+    /** spectrum[a * nc + b]: block (a, b), a and b local component indices. */
+    std::vector<fftw_complex *> spectrum;
+    double                     *real_work = nullptr;
+    std::vector<fftw_complex *> traction_spectra;
+    fftw_complex               *sum_spectrum = nullptr;
+    fftw_plan                   forward{}, backward{};
+
+    ~FftData()
+    {
+      for (auto *s : spectrum)
+        fftw_free(s);
+      for (auto *s : traction_spectra)
+        fftw_free(s);
+      fftw_free(sum_spectrum);
+      fftw_free(real_work);
+      fftw_destroy_plan(forward);
+      fftw_destroy_plan(backward);
+    }
+  };
+
+  InfluenceOperator::InfluenceOperator(const SurfaceGrid &grid,
+                                       const double       shear_modulus,
+                                       const double       poisson_ratio,
+                                       const InfluenceComponents which,
+                                       const bool         use_fft)
+    : grid(grid)
+    , shear_modulus(shear_modulus)
+    , poisson_ratio(poisson_ratio)
+  {
+    if (which == InfluenceComponents::normal_only)
+      components = {2};
+    else
+      components = {0, 1, 2};
+
+    if (use_fft)
+      setup_fft();
+    else
+      dense = assemble_dense();
+  }
+
+  InfluenceOperator::~InfluenceOperator() = default;
+
+  double InfluenceOperator::coefficient(const unsigned int alpha,
+                                        const unsigned int field_cell,
+                                        const unsigned int beta,
+                                        const unsigned int source_cell) const
+  {
+    const dealii::Tensor<1, 2> d = grid.centre(field_cell) - grid.centre(source_cell);
+    const double   a = 0.5 * grid.cell_size();
+    return HalfSpaceKernels::rectangle_load(alpha, beta, d[0], d[1], a, a,
+                                            shear_modulus, poisson_ratio);
+  }
+
+  dealii::FullMatrix<double> InfluenceOperator::assemble_dense() const
+  {
+    const unsigned int         n = grid.n_cells(), nc = n_components();
+    dealii::FullMatrix<double> b(nc * n, nc * n);
+    for (unsigned int a = 0; a < nc; ++a)
+      for (unsigned int c = 0; c < nc; ++c)
+        for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int j = 0; j < n; ++j)
+            b(a * n + i, c * n + j) = coefficient(axis(a), i, axis(c), j);
+    return b;
+  }
+
+  void InfluenceOperator::setup_fft()
+  {
+    fft              = std::make_unique<FftData>();
+    const unsigned m = grid.cells_per_side(), n = 2 * m, nc = n_components();
+    fft->n           = n;
+    fft->n_complex   = n * (n / 2 + 1);
+    fft->real_work   = fftw_alloc_real(n * n);
+    fft->sum_spectrum = fftw_alloc_complex(fft->n_complex);
+    for (unsigned int c = 0; c < nc; ++c)
+      fft->traction_spectra.push_back(fftw_alloc_complex(fft->n_complex));
+
+    // Plans are made once, for these arrays; FFTW_ESTIMATE keeps the result
+    // independent of timing measurements (reproducible to the last bit).
+    fft->forward  = fftw_plan_dft_r2c_2d(n, n, fft->real_work, fft->sum_spectrum,
+                                        FFTW_ESTIMATE);
+    fft->backward = fftw_plan_dft_c2r_2d(n, n, fft->sum_spectrum, fft->real_work,
+                                         FFTW_ESTIMATE);
+
+    // Kernel of block (a, b) at offset (di, dj), stored at the circular
+    // position (di mod n, dj mod n). Row-major: index (row = dj, col = di).
+    const double h = grid.cell_size(), half = 0.5 * h;
+    for (unsigned int a = 0; a < nc; ++a)
+      for (unsigned int b = 0; b < nc; ++b)
+        {
+          std::fill(fft->real_work, fft->real_work + n * n, 0.);
+          for (int dj = -int(m) + 1; dj < int(m); ++dj)
+            for (int di = -int(m) + 1; di < int(m); ++di)
+              {
+                const unsigned int row = (dj + n) % n, col = (di + n) % n;
+                fft->real_work[row * n + col] = HalfSpaceKernels::rectangle_load(
+                  axis(a), axis(b), di * h, dj * h, half, half, shear_modulus,
+                  poisson_ratio);
+              }
+          auto *s = fftw_alloc_complex(fft->n_complex);
+          fftw_execute_dft_r2c(fft->forward, fft->real_work, s);
+          fft->spectrum.push_back(s);
+        }
+  }
+
+  void InfluenceOperator::vmult(Vector<double> &u, const Vector<double> &t) const
+  {
+    const unsigned int size = n_components() * grid.n_cells();
+    AssertDimension(t.size(), size);
+    u.reinit(size);
+    if (fft)
+      vmult_fft(u, t);
+    else
+      dense.vmult(u, t);
+  }
+
+  void InfluenceOperator::vmult_fft(Vector<double> &u, const Vector<double> &t) const
+  {
+    const unsigned int m = grid.cells_per_side(), n = fft->n, nc = n_components();
+    const unsigned int cells = grid.n_cells();
+
+    for (unsigned int b = 0; b < nc; ++b)
+      {
+        std::fill(fft->real_work, fft->real_work + n * n, 0.);
+        for (unsigned int j = 0; j < m; ++j)
+          std::memcpy(fft->real_work + j * n, t.begin() + b * cells + j * m,
+                      m * sizeof(double));
+        fftw_execute_dft_r2c(fft->forward, fft->real_work, fft->traction_spectra[b]);
+      }
+
+    const double scale = 1. / (double(n) * n);
+    for (unsigned int a = 0; a < nc; ++a)
+      {
+        fftw_complex *sum = fft->sum_spectrum;
+        for (unsigned int b = 0; b < nc; ++b)
+          {
+            const fftw_complex *k = fft->spectrum[a * nc + b];
+            const fftw_complex *s = fft->traction_spectra[b];
+            for (unsigned int q = 0; q < fft->n_complex; ++q)
+              {
+                const double re = k[q][0] * s[q][0] - k[q][1] * s[q][1];
+                const double im = k[q][0] * s[q][1] + k[q][1] * s[q][0];
+                if (b == 0)
+                  sum[q][0] = re, sum[q][1] = im;
+                else
+                  sum[q][0] += re, sum[q][1] += im;
+              }
+          }
+        fftw_execute_dft_c2r(fft->backward, sum, fft->real_work);
+        for (unsigned int j = 0; j < m; ++j)
+          for (unsigned int i = 0; i < m; ++i)
+            u[a * cells + j * m + i] = scale * fft->real_work[j * n + i];
+      }
+  }
+
+  std::size_t InfluenceOperator::memory_consumption() const
+  {
+    if (!fft)
+      return dense.memory_consumption();
+    const std::size_t complex_arrays = fft->spectrum.size() + fft->traction_spectra.size() + 1;
+    return complex_arrays * fft->n_complex * sizeof(fftw_complex) +
+           std::size_t(fft->n) * fft->n * sizeof(double);
+  }
+} // namespace dualcontact

@@ -1,0 +1,116 @@
+#include <dualcontact/engine/halfspace/operator.h>
+
+#include <deal.II/lac/precondition.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+
+#include <chrono>
+
+namespace dualcontact
+{
+  HalfSpaceOperator::HalfSpaceOperator(const SurfaceGrid &grid, const double shear_modulus,
+                                       const double poisson_ratio,
+                                       const ContactConstraint &constraint,
+                                       const unsigned int n_components, const bool use_fft)
+    : grid(grid)
+    , matrix(std::make_unique<InfluenceOperator>(
+        grid, shear_modulus, poisson_ratio,
+        constraint.normal_only && n_components == 1 ? InfluenceComponents::normal_only :
+                                                      InfluenceComponents::all,
+        use_fft))
+    , areas(grid.n_cells())
+  {
+    areas = grid.cell_area();
+    set_directions(constraint.direction);
+  }
+
+  void HalfSpaceOperator::set_directions(const std::vector<Tensor<1, 3>> &d)
+  {
+    frames.resize(d.size());
+    for (unsigned int k = 0; k < d.size(); ++k)
+      frames[k] = contact_frame(d[k]);
+  }
+
+  void HalfSpaceOperator::to_traction(const SurfaceField &t) const
+  {
+    const unsigned int n = grid.n_cells(), nc = matrix->n_components();
+    traction.reinit(nc * n);
+    for (unsigned int c = 0; c < nc; ++c)
+      for (unsigned int j = 0; j < t.n_components(); ++j)
+        for (unsigned int k = 0; k < n; ++k)
+          traction[c * n + k] += frames[k][j][matrix->axis(c)] * t(k, j);
+  }
+
+  void HalfSpaceOperator::compliance(const SurfaceField &t, SurfaceField &u)
+  {
+    const auto         start = std::chrono::steady_clock::now();
+    const unsigned int n = grid.n_cells(), nc = matrix->n_components();
+    to_traction(t);
+    matrix->vmult(response, traction);
+    u.reinit(n, t.n_components());
+    for (unsigned int j = 0; j < t.n_components(); ++j)
+      for (unsigned int c = 0; c < nc; ++c)
+        for (unsigned int k = 0; k < n; ++k)
+          u(k, j) += frames[k][j][matrix->axis(c)] * response[c * n + k];
+    ++n_applications;
+    application_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  namespace
+  {
+    /** compliance() on flat vectors, the interface deal.II's solvers expect. */
+    struct ComplianceMatrix
+    {
+      HalfSpaceOperator &op;
+      unsigned int       n_components;
+      void               vmult(Vector<double> &dst, const Vector<double> &src) const
+      {
+        SurfaceField t(op.n_points(), n_components), u;
+        t.values() = src;
+        op.compliance(t, u);
+        dst = u.values();
+      }
+    };
+  } // namespace
+
+  void HalfSpaceOperator::stiffness(const SurfaceField &u, SurfaceField &t)
+  {
+    if (t.n_points() != u.n_points() || t.n_components() != u.n_components())
+      t.reinit(u.n_points(), u.n_components());
+    const double norm = u.values().l2_norm();
+    if (norm == 0)
+      {
+        t.values() = 0;
+        return;
+      }
+    dealii::SolverControl            control(10 * u.values().size() + 100, 1e-11 * norm);
+    dealii::SolverCG<Vector<double>> cg(control);
+    try
+      {
+        cg.solve(ComplianceMatrix{*this, u.n_components()}, t.values(), u.values(),
+                 dealii::PreconditionIdentity());
+      }
+    catch (const std::exception &)
+      {
+        throw LinearSolverFailure("the conjugate-gradient solve with the influence matrix did not "
+                                  "converge in " + std::to_string(control.last_step()) +
+                                  " iterations (residual " + std::to_string(control.last_value()) + ")");
+      }
+    cg_iterations += control.last_step();
+  }
+
+  std::array<Vector<double>, 3> HalfSpaceOperator::displacement(const SurfaceField &t) const
+  {
+    const unsigned int n = grid.n_cells(), nc = matrix->n_components();
+    to_traction(t);
+    matrix->vmult(response, traction);
+    std::array<Vector<double>, 3> u;
+    for (auto &component : u)
+      component.reinit(n);
+    for (unsigned int c = 0; c < nc; ++c)
+      for (unsigned int k = 0; k < n; ++k)
+        u[matrix->axis(c)][k] = response[c * n + k];
+    return u;
+  }
+} // namespace dualcontact

@@ -1,0 +1,34 @@
+#include <dualcontact/engine/halfspace/parameters.h>
+
+namespace dualcontact
+{
+  void HalfSpaceParameters::declare(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Half-space");
+    prm.declare_entry("Grid side length", "1", dealii::Patterns::Double(0),
+                      "[L] Side l of the square that encloses the greatest "
+                      "possible contact zone, centred on the stamp axis.");
+    prm.declare_entry("Grid cells per side", "16", dealii::Patterns::Integer(2, 4096),
+                      "[-] Number M of square cells along each side; the "
+                      "pressure is constant on each cell.");
+    prm.declare_entry("Influence matrix application", "automatic",
+                      influence_application_choices.pattern(),
+                      "How [B] is applied: dense stores the full matrix "
+                      "(test reference, small M only); fft uses its Toeplitz "
+                      "structure with zero-padded FFTs; automatic picks dense "
+                      "for M <= 8 and fft otherwise (faster from M = 16 on, "
+                      "doc/benchmark_halfspace.md).");
+    prm.leave_subsection();
+  }
+
+  void HalfSpaceParameters::parse(dealii::ParameterHandler &prm, const EntryLocator &locate)
+  {
+    prm.enter_subsection("Half-space");
+    grid_side  = prm.get_double("Grid side length");
+    grid_cells = prm.get_integer("Grid cells per side");
+    influence_application =
+      influence_application_choices.parse(prm.get("Influence matrix application"));
+    prm.leave_subsection();
+    require(grid_side > 0, locate, "Body/Half-space/Grid side length", "must be > 0");
+  }
+} // namespace dualcontact

@@ -1,0 +1,34 @@
+#include <dualcontact/iteration/scheme.h>
+
+namespace dualcontact
+{
+  namespace
+  {
+    /** x^{N+1} = P(x^N - rho r(x^N)): explicit Euler for p' = P{Phi}, (1.3)/(2.4). */
+    class FirstOrder : public Scheme
+    {
+    public:
+      double stable_step_factor() const override { return 1.; }
+      bool   monotone() const override { return true; }
+      void   start(const SurfaceField &) override {}
+      void   advance(const Formulation &form, const double rho, const SurfaceField &r,
+                     SurfaceField &x) override
+      {
+        projected_step(form, rho, x, r, next);
+        x = next;
+      }
+
+    private:
+      SurfaceField next;
+    };
+  } // namespace
+
+  void register_first_order(SchemeRegistry &registry)
+  {
+    registry.add({"first order",
+                  "the paper's update, the simplest difference scheme, stable "
+                  "for rho < 2/lambda_max",
+                  [] { return std::make_unique<FirstOrder>(); },
+                  {}});
+  }
+} // namespace dualcontact

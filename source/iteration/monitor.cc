@@ -1,0 +1,120 @@
+#include <dualcontact/iteration/monitor.h>
+
+#include <cmath>
+
+namespace dualcontact
+{
+  ConvergenceMonitor::ConvergenceMonitor(const MonitorSettings &settings,
+                                         const bool             monotone_scheme)
+    : settings(settings)
+    , monotone(monotone_scheme)
+  {}
+
+  IterationRecord ConvergenceMonitor::start(const unsigned int N, const SurfaceState &state)
+  {
+    previous_traction.reinit(0);
+    previous          = measure(N, state);
+    previous_traction = state.traction.values();
+    first_change = lowest_change = 0;
+    without_progress             = 0;
+    return previous;
+  }
+
+  IterationRecord ConvergenceMonitor::measure(const unsigned int N, const SurfaceState &state) const
+  {
+    const Vector<double> &t = state.traction.values();
+    const unsigned int    n = state.traction.n_points();
+    IterationRecord       rec{N, 0., 0., 0., state.sets.n_in_contact()};
+    for (unsigned int k = 0; k < n; ++k)
+      rec.pressure_norm += std::abs(t[k]); // the normal block comes first
+    if (previous_traction.size() == t.size())
+      for (unsigned int i = 0; i < t.size(); ++i)
+        {
+          const double d = std::abs(t[i] - previous_traction[i]);
+          // NaN must not hide behind std::max.
+          rec.max_change = (std::isnan(d) || d > rec.max_change) ? d : rec.max_change;
+          rec.sum_change += d;
+        }
+    return rec;
+  }
+
+  double ConvergenceMonitor::rule_measure(const IterationRecord &rec) const
+  {
+    switch (settings.stopping_rule)
+      {
+        case StoppingRule::global_change:
+          return rec.sum_change;
+        case StoppingRule::global_norm_change:
+          return std::abs(rec.pressure_norm - previous.pressure_norm);
+        default:
+          return rec.max_change;
+      }
+  }
+
+  std::optional<std::string> ConvergenceMonitor::divergence(const unsigned int     n,
+                                                            const IterationRecord &rec)
+  {
+    if (!std::isfinite(rec.max_change) || !std::isfinite(rec.pressure_norm))
+      return "the pressure is not a finite number";
+    if (n == 1)
+      {
+        first_change = lowest_change = rec.max_change;
+        return {};
+      }
+    if (settings.divergence_factor > 0 && first_change > 0 &&
+        rec.max_change > settings.divergence_factor * first_change)
+      return "the pressure change grew beyond the divergence factor times its first value";
+
+    // Too large a step need not blow up: the projection can trap the iterate
+    // in a cycle (p = 0 <-> p large) whose change never falls. A monotone
+    // scheme's change falls below its first value at once when it converges;
+    // one with momentum may grow for a while, but must set a new low within
+    // a longer window (4 x 25 covers the accelerated scheme's 50-step build-up).
+    const unsigned int window = monotone ? settings.oscillation_window : 4 * settings.oscillation_window;
+    const bool progress = monotone ? !(rec.max_change >= first_change && first_change > 0) :
+                                     rec.max_change < lowest_change;
+    lowest_change    = std::min(lowest_change, rec.max_change);
+    without_progress = progress ? 0 : without_progress + 1;
+    if (window > 0 && without_progress >= window)
+      return monotone ? "the pressure change stayed at or above its first value for " +
+                          std::to_string(window) + " iterations" :
+                        "the pressure change set no new low for " + std::to_string(window) +
+                          " iterations";
+    return {};
+  }
+
+  std::optional<IterationResult> ConvergenceMonitor::judge(const unsigned int     n,
+                                                           const IterationRecord &rec,
+                                                           const SurfaceState    &state)
+  {
+    IterationResult result;
+    result.iterations  = n;
+    result.last_change = rule_measure(rec);
+    const auto rule    = settings.stopping_rule;
+    if (const auto reason = divergence(n, rec))
+      {
+        result.diverged    = true;
+        result.stop_reason = "diverged: " + *reason;
+        return result;
+      }
+    const double scale = !settings.relative_tolerance   ? 1. :
+                         rule == StoppingRule::local ? state.traction.values().linfty_norm() :
+                                                        rec.pressure_norm;
+    // A change of exactly zero is a fixed point, also when the relative
+    // threshold is zero (no contact, p = 0).
+    if (result.last_change < settings.tolerance * scale || result.last_change == 0)
+      {
+        result.converged   = true;
+        result.stop_reason = stopping_rule_choices.name(rule);
+        return result;
+      }
+    previous_traction = state.traction.values();
+    previous          = rec;
+    if (n >= settings.max_iterations)
+      {
+        result.stop_reason = "iteration cap";
+        return result;
+      }
+    return {};
+  }
+} // namespace dualcontact

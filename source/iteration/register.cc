@@ -1,0 +1,12 @@
+#include <dualcontact/iteration/scheme.h>
+
+// Every iteration scheme, the default first; each file of this folder
+// defines its register_<name>.
+#define DUALCONTACT_SCHEMES(X, arg) \
+  X(first_order, arg)               \
+  X(accelerated, arg)
+
+namespace dualcontact
+{
+  DUALCONTACT_DEFINE_REGISTRY(SchemeRegistry, scheme_registry, DUALCONTACT_SCHEMES)
+} // namespace dualcontact

@@ -1,0 +1,44 @@
+#include <dualcontact/loading/parameters.h>
+
+namespace dualcontact
+{
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+
+  void LoadingParameters::declare(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Loading");
+    prm.declare_entry("Mode", "depth", loading_mode_choices.pattern(),
+                      "depth: prescribe the approach delta of the stamp; "
+                      "force: prescribe the total normal force and find delta "
+                      "by an outer iteration.");
+    prm.declare_entry("Depth", "0.1627", Double(-Double::max_double_value),
+                      "[L] delta: how far the stamp is pushed into the body "
+                      "beyond first touch (Mode = depth; the start of the outer "
+                      "iteration for Mode = force). A stamp that does not reach "
+                      "the surface (delta <= 0) gives zero contact.");
+    prm.declare_entry("Force", "0.25", Double(0),
+                      "[S L^2] Total normal force on the stamp (Mode = force), "
+                      "a positive magnitude.");
+    prm.declare_entry("Force tolerance", "1e-4", Double(0, 1),
+                      "[-] Relative tolerance on the total force (Mode = force).");
+    prm.declare_entry("Maximum load steps", "50", Integer(1, 10000),
+                      "[-] Cap on the outer iterations on delta (Mode = force).");
+    prm.leave_subsection();
+  }
+
+  void LoadingParameters::parse(dealii::ParameterHandler &prm, const EntryLocator &locate)
+  {
+    prm.enter_subsection("Loading");
+    mode            = loading_mode_choices.parse(prm.get("Mode"));
+    depth           = prm.get_double("Depth");
+    force           = prm.get_double("Force");
+    force_tolerance = prm.get_double("Force tolerance");
+    max_load_steps  = prm.get_integer("Maximum load steps");
+    prm.leave_subsection();
+    require(mode != LoadingMode::force || force > 0, locate, "Loading/Force",
+            "must be > 0 when Mode = force");
+    require(mode != LoadingMode::force || force_tolerance > 0, locate, "Loading/Force tolerance",
+            "must be > 0 when Mode = force");
+  }
+} // namespace dualcontact

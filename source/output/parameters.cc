@@ -1,0 +1,36 @@
+#include <dualcontact/output/parameters.h>
+
+#include <deal.II/base/utilities.h>
+
+namespace dualcontact
+{
+  void OutputParameters::declare(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    prm.declare_entry("Directory", "", dealii::Patterns::Anything(),
+                      "Where the results go; empty: output/<scene file name "
+                      "without .prm>. The --output option overrides it.");
+    prm.declare_entry("Profile iterations", "1, 2, 3, 5, 10, 20",
+                      dealii::Patterns::List(dealii::Patterns::Integer(1)),
+                      "[-] Iterations N whose profiles along the diameter are "
+                      "written besides the final one (Fig. 2 of the paper).");
+    prm.declare_entry("Write VTU", "true", dealii::Patterns::Bool(),
+                      "Write the surface fields as VTU for ParaView.");
+    prm.declare_entry("Print timings", "true", dealii::Patterns::Bool(),
+                      "Print wall-clock timings to the screen (off in tests "
+                      "whose screen output is compared).");
+    prm.leave_subsection();
+  }
+
+  void OutputParameters::parse(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    directory = prm.get("Directory");
+    profile_iterations.clear();
+    for (const auto &s : dealii::Utilities::split_string_list(prm.get("Profile iterations")))
+      profile_iterations.push_back(dealii::Utilities::string_to_int(s));
+    write_vtu     = prm.get_bool("Write VTU");
+    print_timings = prm.get_bool("Print timings");
+    prm.leave_subsection();
+  }
+} // namespace dualcontact

@@ -1,0 +1,71 @@
+#include <dualcontact/output/summary.h>
+
+#include <cmath>
+#include <iomanip>
+#include <stdexcept>
+
+namespace dualcontact
+{
+  void Summary::add(const std::string &key, const Value &value)
+  {
+    entries.emplace_back(key, value);
+  }
+
+  bool Summary::has(const std::string &key) const
+  {
+    for (const auto &entry : entries)
+      if (entry.first == key)
+        return true;
+    return false;
+  }
+
+  const Summary::Value &Summary::get(const std::string &key) const
+  {
+    for (const auto &[k, v] : entries)
+      if (k == key)
+        return v;
+    throw std::out_of_range("summary has no key " + key);
+  }
+
+  namespace
+  {
+    std::string json_string(const std::string &s)
+    {
+      std::string out = "\"";
+      for (const char c : s)
+        if (c == '"' || c == '\\')
+          out += std::string("\\") + c;
+        else if (c == '\n')
+          out += "\\n";
+        else
+          out += c;
+      return out + "\"";
+    }
+  } // namespace
+
+  void Summary::write_json(std::ostream &out) const
+  {
+    out << "{\n";
+    for (unsigned int i = 0; i < entries.size(); ++i)
+      {
+        out << "  " << json_string(entries[i].first) << ": ";
+        const Value &v = entries[i].second;
+        if (const double *d = std::get_if<double>(&v))
+          {
+            if (std::isfinite(*d))
+              out << std::setprecision(10) << *d;
+            else
+              out << "null";
+          }
+        else if (const long *l = std::get_if<long>(&v))
+          out << *l;
+        else if (const bool *b = std::get_if<bool>(&v))
+          out << (*b ? "true" : "false");
+        else
+          out << json_string(std::get<std::string>(v));
+        out << (i + 1 < entries.size() ? ",\n" : "\n");
+      }
+    out << "}\n";
+  }
+
+} // namespace dualcontact

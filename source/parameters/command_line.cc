@@ -1,0 +1,185 @@
+#include <dualcontact/parameters/command_line.h>
+#include <dualcontact/base/input_error.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace dualcontact
+{
+  std::string usage()
+  {
+    return "Usage: dualcontact [options] SCENE.prm\n"
+           "\n"
+           "Solve the contact problem the scene file describes.\n"
+           "\n"
+           "Options:\n"
+           "  --output DIR                 write results into DIR (default: the\n"
+           "                               scene's Output/Directory, else\n"
+           "                               output/<scene name>)\n"
+           "  --set \"Subsection/Entry=value\"\n"
+           "                               override an entry of the scene file;\n"
+           "                               repeatable, applied in order\n"
+           "  --print-parameters [prm|json]\n"
+           "                               print every entry with its default,\n"
+           "                               unit, allowed values and description\n"
+           "  --check                      validate the scene and exit\n"
+           "  --help                       this text\n"
+           "\n"
+           "Exit status: 0 converged, 2 bad input, 3 not converged within the\n"
+           "iteration cap, 4 diverged, 5 a linear solve failed, 1 internal error.\n";
+  }
+
+  CommandLine parse_command_line(int argc, char **argv)
+  {
+    CommandLine cl;
+    for (int i = 1; i < argc; ++i)
+      {
+        const std::string arg = argv[i];
+        auto              next = [&](const std::string &what) {
+          if (i + 1 >= argc)
+            throw InputError("command line: option '" + arg + "' needs " + what);
+          return std::string(argv[++i]);
+        };
+        if (arg == "--help" || arg == "-h")
+          cl.help = true;
+        else if (arg == "--check")
+          cl.check_only = true;
+        else if (arg == "--output")
+          cl.output_directory = next("a directory");
+        else if (arg == "--set")
+          {
+            const std::string assignment = next("\"Subsection/Entry=value\"");
+            const auto        eq         = assignment.find('=');
+            if (eq == std::string::npos || eq == 0)
+              throw InputError("command line: --set '" + assignment +
+                               "' is not of the form \"Subsection/Entry=value\"");
+            auto trim = [](std::string s) {
+              const auto b = s.find_first_not_of(" \t");
+              const auto e = s.find_last_not_of(" \t");
+              return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+            };
+            cl.overrides.emplace_back(trim(assignment.substr(0, eq)),
+                                      trim(assignment.substr(eq + 1)));
+          }
+        else if (arg == "--print-parameters")
+          {
+            cl.print_parameters = "prm";
+            if (i + 1 < argc &&
+                (std::string(argv[i + 1]) == "prm" || std::string(argv[i + 1]) == "json"))
+              cl.print_parameters = argv[++i];
+          }
+        else if (!arg.empty() && arg[0] == '-')
+          throw InputError("command line: unknown option '" + arg + "' (see --help)");
+        else if (cl.scene_file.empty())
+          cl.scene_file = arg;
+        else
+          throw InputError("command line: more than one scene file ('" +
+                           cl.scene_file + "', '" + arg + "')");
+      }
+    if (cl.scene_file.empty() && !cl.help && cl.print_parameters.empty())
+      throw InputError("command line: no scene file given (see --help)");
+    return cl;
+  }
+
+  namespace
+  {
+    /** Split "A/B/Entry" into its subsections and the entry name. */
+    std::pair<std::vector<std::string>, std::string>
+    split_path(const std::string &path)
+    {
+      std::vector<std::string> parts = split_entry_path(path);
+      const std::string        entry = parts.back();
+      parts.pop_back();
+      return {parts, entry};
+    }
+
+    /** Every declared entry as "Subsection/Entry", read off the prm listing. */
+    std::set<std::string> declared_entry_paths(const ParameterHandler &prm)
+    {
+      std::stringstream listing;
+      prm.print_parameters(listing, ParameterHandler::ShortPRM);
+      std::set<std::string>    paths;
+      std::vector<std::string> current;
+      std::string              line;
+      while (std::getline(listing, line))
+        {
+          const auto b = line.find_first_not_of(" \t");
+          if (b == std::string::npos)
+            continue;
+          line = line.substr(b);
+          if (line.rfind("subsection ", 0) == 0)
+            current.push_back(line.substr(11));
+          else if (line.rfind("end", 0) == 0 && !current.empty())
+            current.pop_back();
+          else if (line.rfind("set ", 0) == 0)
+            {
+              std::string name = line.substr(4, line.find('=') - 4);
+              name             = name.substr(0, name.find_last_not_of(" ") + 1);
+              std::string path;
+              for (const auto &s : current)
+                path += s + "/";
+              paths.insert(path + name);
+            }
+        }
+      return paths;
+    }
+  } // namespace
+
+  EntryLocator read_scene(const CommandLine &cl, ParameterHandler &prm,
+                          SceneParameters &scene)
+  {
+    SceneParameters::declare(prm);
+
+    {
+      std::ifstream probe(cl.scene_file);
+      if (!probe)
+        throw InputError(cl.scene_file + ": cannot open the scene file for reading");
+    }
+    try
+      {
+        prm.parse_input(cl.scene_file, "", /*skip_undefined=*/false,
+                        /*assert_mandatory_entries_are_found=*/false);
+      }
+    catch (const std::exception &e)
+      {
+        throw InputError(describe_parse_error(cl.scene_file, e));
+      }
+
+    const std::set<std::string> known = declared_entry_paths(prm);
+    std::set<std::string>       overridden;
+    for (const auto &[path, value] : cl.overrides)
+      {
+        const std::string where = "--set '" + path + "=" + value + "'";
+        if (!known.count(path))
+          throw InputError(where + ": entry '" + path +
+                           "' is unknown (see --print-parameters)");
+        const auto [sections, entry] = split_path(path);
+        for (const auto &s : sections)
+          prm.enter_subsection(s);
+        try
+          {
+            prm.set(entry, value);
+          }
+        catch (const std::exception &)
+          {
+            for (std::size_t i = 0; i < sections.size(); ++i)
+              prm.leave_subsection();
+            throw InputError(where + ": entry '" + path + "': value '" + value +
+                             "' is not allowed (see --print-parameters)");
+          }
+        for (std::size_t i = 0; i < sections.size(); ++i)
+          prm.leave_subsection();
+        overridden.insert(path);
+      }
+
+    const std::string  file   = cl.scene_file;
+    const EntryLocator locate = [file, overridden](const std::string &entry) {
+      if (overridden.count(entry))
+        return std::string("--set");
+      return locate_entry(file, entry);
+    };
+    scene.parse(prm, locate);
+    return locate;
+  }
+} // namespace dualcontact

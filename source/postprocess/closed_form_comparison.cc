@@ -1,0 +1,44 @@
+#include <dualcontact/postprocess/postprocessor.h>
+
+namespace dualcontact
+{
+  namespace
+  {
+    /** Hertz's values and the relative errors against them; the flat punch's force. */
+    class ClosedFormComparison : public Postprocessor
+    {
+    public:
+      std::vector<std::string> execute(const RunContext &context, Summary &summary) override
+      {
+        std::vector<std::string> lines;
+        const double             E_star = ClosedForms::contact_modulus(
+          context.scene.material.shear_modulus, context.scene.material.poisson_ratio);
+        const double punch = context.stamp.closed_form_force(context.outcome.depth, E_star);
+        if (punch >= 0)
+          summary.add("closed_form_total_force", punch);
+        const auto hertz = hertz_reference(context);
+        if (!hertz)
+          return lines;
+        summary.add("hertz_depth", hertz->depth);
+        summary.add("hertz_contact_radius", hertz->contact_radius);
+        summary.add("hertz_total_force", hertz->total_force);
+        summary.add("hertz_max_pressure", hertz->max_pressure);
+        if (!std::get<bool>(summary.get("in_contact")))
+          return lines;
+        summary.add("error_total_force", summary.number("total_force") / hertz->total_force - 1);
+        summary.add("error_max_pressure", summary.number("max_pressure") / hertz->max_pressure - 1);
+        summary.add("error_contact_radius",
+                    summary.number("contact_radius") / hertz->contact_radius - 1);
+        if (context.outcome.failure.empty() && context.stamp.hertz_is_approximate() &&
+            context.scene.body.engine == Engine::half_space)
+          lines.push_back("(Hertz is the paraboloid approximation of the sphere)");
+        return lines;
+      }
+    };
+  } // namespace
+
+  std::unique_ptr<Postprocessor> make_closed_form_comparison()
+  {
+    return std::make_unique<ClosedFormComparison>();
+  }
+} // namespace dualcontact

@@ -1,0 +1,71 @@
+#include <dualcontact/postprocess/postprocessor.h>
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace dualcontact
+{
+  namespace
+  {
+    /** Force, pressures, area and penetration of the final state, for the whole body. */
+    class ContactMeasures : public Postprocessor
+    {
+    public:
+      std::vector<std::string> execute(const RunContext &context, Summary &summary) override
+      {
+        const SurfaceState      &state      = context.state;
+        const ContactConstraint &constraint = context.constraint;
+        const Vector<double>    &areas      = context.engine.body().point_areas();
+        const double             symmetry   = context.engine.symmetry_factor();
+        double force = 0, max_pressure = 0, area = 0;
+        double penetration = -std::numeric_limits<double>::infinity();
+        for (unsigned int k = 0; k < state.traction.n_points(); ++k)
+          {
+            const double p = state.traction(k, 0);
+            // The x3 component of the resultant on the body.
+            force += symmetry * p * constraint.direction[k][2] * areas[k];
+            max_pressure = std::max(max_pressure, -p);
+            if (state.sets.in_contact(k))
+              {
+                area += symmetry * areas[k];
+                penetration = std::max(penetration, state.displacement(k, 0) - constraint.gap[k]);
+              }
+          }
+        // The radius of the circle with the contact's area; in 2d the half-width.
+        const bool   plane_strain = context.engine.plane_strain();
+        const double radius       = plane_strain ? 0.5 * area : std::sqrt(area / M_PI);
+        summary.add("total_force", force);
+        summary.add("max_pressure", max_pressure);
+        summary.add("centre_pressure", 0. - context.engine.at_centre(state.pressure()));
+        summary.add("contact_area", area);
+        summary.add("contact_radius", radius);
+        summary.add("in_contact", area > 0);
+        summary.add("max_penetration", area > 0 ? penetration : 0.);
+
+        if (!context.outcome.failure.empty())
+          return {};
+        if (area == 0)
+          return {"the stamp does not touch the surface: no contact, zero force"};
+        const auto hertz = hertz_reference(context);
+        auto       line  = [&](const std::string &label, const double value, const double reference) {
+          std::ostringstream s;
+          s << label << std::setw(12) << format_number(value);
+          if (hertz)
+            s << "   Hertz " << std::setw(12) << format_number(reference);
+          return s.str();
+        };
+        return {line("total force    ", force, hertz ? hertz->total_force : 0),
+                line("max pressure   ", max_pressure, hertz ? hertz->max_pressure : 0),
+                line(plane_strain ? "half-width     " : "contact radius ", radius,
+                     hertz ? hertz->contact_radius : 0)};
+      }
+    };
+  } // namespace
+
+  std::unique_ptr<Postprocessor> make_contact_measures()
+  {
+    return std::make_unique<ContactMeasures>();
+  }
+} // namespace dualcontact

@@ -1,0 +1,66 @@
+#include <dualcontact/postprocess/postprocessor.h>
+
+#include <deal.II/base/mpi.h>
+
+#include <fstream>
+
+namespace dualcontact
+{
+  namespace
+  {
+    double peak_memory_mb()
+    {
+      std::ifstream in("/proc/self/status");
+      std::string   line;
+      while (std::getline(in, line))
+        if (line.rfind("VmHWM:", 0) == 0)
+          return std::stod(line.substr(6)) / 1024.;
+      return 0;
+    }
+
+    /** What was run and what it cost: choices, counts, timings, memory. */
+    class RunInfo : public Postprocessor
+    {
+    public:
+      std::vector<std::string> execute(const RunContext &context, Summary &summary) override
+      {
+        const auto        &scene = context.scene;
+        const auto        &out   = context.outcome;
+        SurfaceOperator   &body  = context.engine.body();
+        summary.add("engine", context.engine.name());
+        summary.add("body", scene.body.model);
+        summary.add("algorithm", algorithm_choices.name(scene.contact.algorithm));
+        summary.add("condition", condition_choices.name(scene.contact.condition));
+        summary.add("law", scene.contact.law_name);
+        summary.add("scheme", scene.solver.scheme);
+        summary.add("stamp", scene.stamp.shape);
+        summary.add("loading", loading_mode_choices.name(scene.loading.mode));
+        summary.add("converged", out.result.converged);
+        summary.add("stop_reason", out.result.stop_reason);
+        summary.add("iterations", long(out.iterations));
+        summary.add("load_steps", long(out.load_steps));
+        summary.add("depth", out.depth);
+        summary.add("step_size", out.step);
+        summary.add("contact_points", long(body.n_points()));
+        summary.add("operator_applications", long(body.n_applications));
+        summary.add("seconds_per_application",
+                    body.n_applications ? body.application_seconds / body.n_applications : 0.);
+        context.engine.add_to_summary(summary);
+        const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - out.started).count();
+        summary.add("peak_memory_mb", peak_memory_mb());
+        summary.add("wall_seconds", wall);
+        summary.add("contact_solve_seconds", out.contact_solve_seconds);
+        summary.add("mpi_ranks", long(dealii::Utilities::MPI::n_mpi_processes(context.communicator)));
+        if (!scene.output.print_timings)
+          return {};
+        return {"wall time " + format_number(wall, 3) + " s; " + context.engine.timing_line()};
+      }
+    };
+  } // namespace
+
+  std::unique_ptr<Postprocessor> make_run_info()
+  {
+    return std::make_unique<RunInfo>();
+  }
+} // namespace dualcontact

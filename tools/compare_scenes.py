@@ -1,0 +1,99 @@
+#!/usr/bin/python3
+"""Run every scene in prm/ (and a few variants that reach both algorithms,
+both conditions, force control and both schemes) and keep their summaries;
+or compare two such sets.
+
+A change that should not change answers is checked with it:
+
+    tools/compare_scenes.py run  build before/     # on the old code
+    tools/compare_scenes.py run  build after/      # on the new code
+    tools/compare_scenes.py diff before/ after/    # exit 1 if any answer moved
+
+The comparison asks total force, maximum pressure, centre pressure and
+contact area to agree to --tolerance (relative, default 1e-4) and says
+where the iteration count or the convergence flag differ."""
+import argparse
+import glob
+import json
+import os
+import subprocess
+import sys
+
+TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+KEYS = ["total_force", "max_pressure", "centre_pressure", "contact_area"]
+
+# name: (scene, {entry: value})
+VARIANTS = {
+    "ball_halfspace_dual": ("ball_halfspace.prm", {"Contact/Algorithm": "dual"}),
+    "ball_halfspace_accelerated": ("ball_halfspace.prm", {"Solver/Scheme": "accelerated"}),
+    "ball_halfspace_force": ("ball_halfspace.prm", {"Loading/Mode": "force",
+                                                    "Loading/Force": "0.2"}),
+    "ball_halfspace_linearized_dual": ("ball_halfspace_linearized.prm",
+                                       {"Contact/Algorithm": "dual"}),
+    "ball_block_primal": ("ball_block.prm", {"Contact/Algorithm": "primal"}),
+    "ball_block_accelerated": ("ball_block.prm", {"Solver/Scheme": "accelerated"}),
+}
+
+
+def runs():
+    for scene in sorted(glob.glob(os.path.join(TOP, "prm", "*.prm"))):
+        yield os.path.basename(scene)[:-4], (os.path.basename(scene), {})
+    yield from VARIANTS.items()
+
+
+def run_all(build, directory):
+    os.makedirs(directory, exist_ok=True)
+    for name, (scene, settings) in runs():
+        out = os.path.join(directory, name)
+        cmd = [os.path.join(build, "dualcontact"), "--output", out,
+               "--set", "Output/Write VTU=false"]
+        for key, value in settings.items():
+            cmd += ["--set", f"{key}={value}"]
+        cmd.append(os.path.join(TOP, "prm", scene))
+        print(f"{name:36s}", end=" ", flush=True)
+        status = subprocess.run(cmd, stdout=subprocess.DEVNULL).returncode
+        print(f"exit {status}", flush=True)
+
+
+def relative(a, b):
+    return abs(a - b) / max(abs(a), abs(b), 1e-300)
+
+
+def compare(first, second, tolerance):
+    bad = 0
+    for name, _ in runs():
+        paths = [os.path.join(d, name, "summary.json") for d in (first, second)]
+        if not all(os.path.exists(p) for p in paths):
+            print(f"{name:36s} missing summary")
+            bad += 1
+            continue
+        a, b = (json.load(open(p)) for p in paths)
+        moved = [f"{k} {a[k]:.10g} -> {b[k]:.10g}" for k in KEYS
+                 if relative(a[k], b[k]) > tolerance]
+        notes = []
+        if a["converged"] != b["converged"]:
+            moved.append(f"converged {a['converged']} -> {b['converged']}")
+        if a["iterations"] != b["iterations"]:
+            notes.append(f"iterations {a['iterations']} -> {b['iterations']}")
+        worst = max(relative(a[k], b[k]) for k in KEYS)
+        print(f"{name:36s} {'MOVED' if moved else 'same '} (largest change {worst:.1e})"
+              + "".join("; " + m for m in moved + notes))
+        bad += bool(moved)
+    return bad
+
+
+parser = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+sub = parser.add_subparsers(dest="command", required=True)
+r = sub.add_parser("run")
+r.add_argument("build")
+r.add_argument("directory")
+d = sub.add_parser("diff")
+d.add_argument("first")
+d.add_argument("second")
+d.add_argument("--tolerance", type=float, default=1e-4)
+args = parser.parse_args()
+if args.command == "run":
+    run_all(args.build, args.directory)
+else:
+    sys.exit(1 if compare(args.first, args.second, args.tolerance) else 0)
