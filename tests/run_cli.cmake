@@ -3,12 +3,18 @@
 #   -DEXPECT_STATUS=N        the exit status it must return
 #   -DEXPECT_REGEX=...       a regular expression its output must match
 #   -DFORBID_REGEX=...       one it must not match
-#   -DEXPECT_FILES="f|g"     files that must exist afterwards
+#   -DFILES="f|g"            files that must exist afterwards
 #   -DCLEAN_DIR=dir          removed before the run
-#   -DCHECK_SCRIPT="a|b"     a further command run afterwards, which must exit 0
-foreach(list_var COMMAND EXPECT_FILES CHECK_SCRIPT)
+#   -DCHECK="a|b"            a further command run afterwards, which must exit 0
+# In the regular expressions "\n" stands for a line break.
+foreach(list_var COMMAND FILES CHECK)
   if(DEFINED ${list_var})
     string(REPLACE "|" ";" ${list_var} "${${list_var}}")
+  endif()
+endforeach()
+foreach(regex EXPECT_REGEX FORBID_REGEX)
+  if(DEFINED ${regex})
+    string(REPLACE "\\n" "\n" ${regex} "${${regex}}")
   endif()
 endforeach()
 if(DEFINED CLEAN_DIR)
@@ -27,16 +33,16 @@ endif()
 if(DEFINED FORBID_REGEX AND all MATCHES "${FORBID_REGEX}")
   message(FATAL_ERROR "output matches the forbidden '${FORBID_REGEX}'")
 endif()
-foreach(f ${EXPECT_FILES})
+foreach(f ${FILES})
   if(NOT EXISTS "${f}")
     message(FATAL_ERROR "missing output file ${f}")
   endif()
 endforeach()
-if(DEFINED CHECK_SCRIPT)
-  execute_process(COMMAND ${CHECK_SCRIPT} RESULT_VARIABLE check_status
+if(DEFINED CHECK)
+  execute_process(COMMAND ${CHECK} RESULT_VARIABLE check_status
     OUTPUT_VARIABLE check_out ERROR_VARIABLE check_err)
   message("${check_out}${check_err}")
   if(NOT check_status EQUAL 0)
-    message(FATAL_ERROR "check '${CHECK_SCRIPT}' failed")
+    message(FATAL_ERROR "check '${CHECK}' failed")
   endif()
 endif()

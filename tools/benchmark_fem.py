@@ -124,7 +124,7 @@ def main():
             "Uzawa iterations at eps 1e-6 grow with the mesh, " +
             " -> ".join(str(r[2]["iterations"]) for r in q1) + " for " +
             " -> ".join(str(r[2]["dofs"]) for r in q1) + " dofs (Q1): the stable dual "
-            "step shrinks like h (REFERENCE.md 5), and so the ratio to one cold solve "
+            "step shrinks like h (doc/theory.md section 5), and so the ratio to one cold solve "
             "grows, " + " -> ".join(
                 f"{r[2]['contact_solve_seconds'] / r[2]['first_solve_seconds']:.0f}" for r in q1) +
             ".")

@@ -22,6 +22,8 @@ def run(build, m, application, scheme="first order"):
         "Stamp/Shape": "paraboloid",
         "Body/Half-space/Grid cells per side": m,
         "Body/Half-space/Influence matrix application": application,
+        # The fastest transforms: speed is what this table measures.
+        "Body/Half-space/FFT planning": "measure",
         "Solver/Scheme": scheme,
         "Output/Profile iterations": 1})
 
@@ -61,7 +63,10 @@ def main():
         "",
         "Made by `tools/benchmark_halfspace.py` (README, Benchmarks) on "
         f"{platform.node() or 'this machine'}, {os.cpu_count()} cores, one process "
-        "per row. A rigid paraboloid (R = 1) pressed delta = 0.1627 into a "
+        "per row, FFT plans by measurement (Body/Half-space/FFT planning = "
+        "measure; the default, estimate, is reproducible to the last bit and "
+        "about 1.6 times slower per transform at M = 512). A rigid paraboloid "
+        "(R = 1) pressed delta = 0.1627 into a "
         "half-space (mu = 1, nu = 0.3), grid of side 1 with M x M cells, primal "
         "iteration (1.3) with rho = 0.9 of the stable limit, local stopping rule "
         "eps = 1e-6. Errors are relative to Hertz; the contact radius is "

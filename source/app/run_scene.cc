@@ -76,28 +76,28 @@ namespace dualcontact
       /** Solve, catching a failed linear solve into the outcome. */
       void run(dealii::TimerOutput &timer)
       {
-        dealii::TimerOutput::Scope scope(timer, "contact solve");
-        const auto                 start = std::chrono::steady_clock::now();
-        try
-          {
-            outcome.step = scene.solver.step_size;
-            // The step-size estimate solves too: inside, so a failed solve is reported.
-            if (scene.solver.step_meaning == StepMeaning::fraction_of_stable_limit)
-              outcome.step *= stable_step_limit(*form) * scheme->stable_step_factor();
-            if (scene.loading.mode == LoadingMode::force)
-              solve_for_force();
-            else
-              outcome.result = solve_at_depth(outcome.depth, 1).iteration;
-          }
-        catch (const LinearSolverFailure &e)
-          {
-            outcome.failure           = e.what();
-            outcome.result.converged  = false;
-            outcome.result.stop_reason = std::string("linear solver failed: ") + e.what();
-          }
-        outcome.iterations = next_iteration > 0 ? next_iteration - 1 : 0;
-        outcome.contact_solve_seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        {
+          dealii::TimerOutput::Scope scope(timer, "contact solve");
+          try
+            {
+              outcome.step = scene.solver.step_size;
+              // The step-size estimate solves too: inside, so a failed solve is reported.
+              if (scene.solver.step_meaning == StepMeaning::fraction_of_stable_limit)
+                outcome.step *= stable_step_limit(*form) * scheme->stable_step_factor();
+              if (scene.loading.mode == LoadingMode::force)
+                solve_for_force();
+              else
+                outcome.result = solve_at_depth(outcome.depth, 1).iteration;
+            }
+          catch (const LinearSolverFailure &e)
+            {
+              outcome.failure            = e.what();
+              outcome.result.converged   = false;
+              outcome.result.stop_reason = std::string("linear solver failed: ") + e.what();
+            }
+        }
+        outcome.iterations            = next_iteration > 0 ? next_iteration - 1 : 0;
+        outcome.contact_solve_seconds = section_seconds(timer, "contact solve");
       }
 
       /** The final state; zeros if a solve failed before the first one existed. */

@@ -67,19 +67,21 @@ namespace dualcontact
 
     // Too large a step need not blow up: the projection can trap the iterate
     // in a cycle (p = 0 <-> p large) whose change never falls. A monotone
-    // scheme's change falls below its first value at once when it converges;
-    // one with momentum may grow for a while, but must set a new low within
-    // a longer window (4 x 25 covers the accelerated scheme's 50-step build-up).
-    const unsigned int window = monotone ? settings.oscillation_window : 4 * settings.oscillation_window;
+    // scheme's change falls below its first value at once when it converges.
+    // One with momentum grows and falls in cycles that lengthen as the step
+    // shrinks, so it must only keep setting new lows: its lowest change may
+    // not lie in the first half of the run (nor 4 windows back).
     const bool progress = monotone ? !(rec.max_change >= first_change && first_change > 0) :
                                      rec.max_change < lowest_change;
     lowest_change    = std::min(lowest_change, rec.max_change);
     without_progress = progress ? 0 : without_progress + 1;
-    if (window > 0 && without_progress >= window)
+    const unsigned int window =
+      monotone ? settings.oscillation_window : std::max(4 * settings.oscillation_window, n / 2);
+    if (settings.oscillation_window > 0 && without_progress >= window)
       return monotone ? "the pressure change stayed at or above its first value for " +
                           std::to_string(window) + " iterations" :
-                        "the pressure change set no new low for " + std::to_string(window) +
-                          " iterations";
+                        "the pressure change set no new low in the last " + std::to_string(window) +
+                          " of " + std::to_string(n) + " iterations";
     return {};
   }
 

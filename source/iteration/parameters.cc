@@ -60,8 +60,10 @@ namespace dualcontact
                       "monotone scheme (first order) is declared divergent when "
                       "its change stays at or above its first value for this "
                       "many iterations; a scheme with momentum, whose change "
-                      "grows while the momentum builds, when its change sets "
-                      "no new low for four times as many. 0 turns the check off.");
+                      "grows and falls in cycles while it converges, when its "
+                      "change has set no new low for four times as many "
+                      "iterations and for the latter half of the run. 0 turns "
+                      "the check off.");
     prm.leave_subsection();
   }
 

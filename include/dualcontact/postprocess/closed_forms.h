@@ -2,7 +2,7 @@
 
 /**
  * @file
- * @brief Closed-form answers the solver is checked against (shared/REFERENCE.md
+ * @brief Closed-form answers the solver is checked against (doc/theory.md
  * sections 3 and 4): a rigid paraboloid (Hertz) and a rigid flat circular
  * punch pressed into an elastic half-space. Forces and pressures are positive
  * magnitudes.

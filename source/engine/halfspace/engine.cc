@@ -24,7 +24,8 @@ namespace dualcontact
         op = std::make_unique<HalfSpaceOperator>(grid, scene.material.shear_modulus,
                                                  scene.material.poisson_ratio,
                                                  constraint_for(scene.loading.depth),
-                                                 scene.contact.law->n_components(), use_fft);
+                                                 scene.contact.law->n_components(), use_fft,
+                                                 scene.body.half_space.fft_planning);
       }
 
       std::string name() const override { return "half-space"; }

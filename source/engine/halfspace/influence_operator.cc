@@ -39,7 +39,8 @@ namespace dualcontact
                                        const double       shear_modulus,
                                        const double       poisson_ratio,
                                        const InfluenceComponents which,
-                                       const bool         use_fft)
+                                       const bool         use_fft,
+                                       const FftPlanning  planning)
     : grid(grid)
     , shear_modulus(shear_modulus)
     , poisson_ratio(poisson_ratio)
@@ -50,7 +51,7 @@ namespace dualcontact
       components = {0, 1, 2};
 
     if (use_fft)
-      setup_fft();
+      setup_fft(planning);
     else
       dense = assemble_dense();
   }
@@ -80,7 +81,7 @@ namespace dualcontact
     return b;
   }
 
-  void InfluenceOperator::setup_fft()
+  void InfluenceOperator::setup_fft(const FftPlanning planning)
   {
     fft              = std::make_unique<FftData>();
     const unsigned m = grid.cells_per_side(), n = 2 * m, nc = n_components();
@@ -91,12 +92,12 @@ namespace dualcontact
     for (unsigned int c = 0; c < nc; ++c)
       fft->traction_spectra.push_back(fftw_alloc_complex(fft->n_complex));
 
-    // Plans are made once, for these arrays; FFTW_ESTIMATE keeps the result
-    // independent of timing measurements (reproducible to the last bit).
-    fft->forward  = fftw_plan_dft_r2c_2d(n, n, fft->real_work, fft->sum_spectrum,
-                                        FFTW_ESTIMATE);
-    fft->backward = fftw_plan_dft_c2r_2d(n, n, fft->sum_spectrum, fft->real_work,
-                                         FFTW_ESTIMATE);
+    // Plans are made once, for these arrays. FFTW_ESTIMATE keeps the result
+    // independent of timing measurements (reproducible to the last bit);
+    // FFTW_MEASURE times candidate plans, so their rounding may differ.
+    const unsigned flags = planning == FftPlanning::measure ? FFTW_MEASURE : FFTW_ESTIMATE;
+    fft->forward  = fftw_plan_dft_r2c_2d(n, n, fft->real_work, fft->sum_spectrum, flags);
+    fft->backward = fftw_plan_dft_c2r_2d(n, n, fft->sum_spectrum, fft->real_work, flags);
 
     // Kernel of block (a, b) at offset (di, dj), stored at the circular
     // position (di mod n, dj mod n). Row-major: index (row = dj, col = di).

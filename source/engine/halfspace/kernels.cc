@@ -39,7 +39,7 @@ namespace dualcontact
         return -std::sqrt(X * X + Y * Y);
       }
 
-      /** The corner sum S[g] of REFERENCE.md section 2. */
+      /** The corner sum S[g] of doc/theory.md section 2. */
       template <typename G>
       double corner_sum(const G &g, const double x, const double y,
                         const double a, const double b)

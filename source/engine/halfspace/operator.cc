@@ -11,13 +11,14 @@ namespace dualcontact
   HalfSpaceOperator::HalfSpaceOperator(const SurfaceGrid &grid, const double shear_modulus,
                                        const double poisson_ratio,
                                        const ContactConstraint &constraint,
-                                       const unsigned int n_components, const bool use_fft)
+                                       const unsigned int n_components, const bool use_fft,
+                                       const FftPlanning planning)
     : grid(grid)
     , matrix(std::make_unique<InfluenceOperator>(
         grid, shear_modulus, poisson_ratio,
         constraint.normal_only && n_components == 1 ? InfluenceComponents::normal_only :
                                                       InfluenceComponents::all,
-        use_fft))
+        use_fft, planning))
     , areas(grid.n_cells())
   {
     areas = grid.cell_area();

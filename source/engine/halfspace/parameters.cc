@@ -18,6 +18,12 @@ namespace dualcontact
                       "structure with zero-padded FFTs; automatic picks dense "
                       "for M <= 8 and fft otherwise (faster from M = 16 on, "
                       "doc/benchmark_halfspace.md).");
+    prm.declare_entry("FFT planning", "estimate", dealii::Patterns::Selection("estimate|measure"),
+                      "How FFTW makes its transform plans. estimate: from the "
+                      "sizes alone, so identical runs give identical results to "
+                      "the last bit; measure: by timing candidate plans, about "
+                      "1.6 times faster transforms at M = 512 here, whose last "
+                      "bits may differ from run to run.");
     prm.leave_subsection();
   }
 
@@ -28,6 +34,7 @@ namespace dualcontact
     grid_cells = prm.get_integer("Grid cells per side");
     influence_application =
       influence_application_choices.parse(prm.get("Influence matrix application"));
+    fft_planning = prm.get("FFT planning") == "measure" ? FftPlanning::measure : FftPlanning::estimate;
     prm.leave_subsection();
     require(grid_side > 0, locate, "Body/Half-space/Grid side length", "must be > 0");
   }

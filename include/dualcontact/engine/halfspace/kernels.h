@@ -7,7 +7,7 @@
  * solutions, and their closed-form integrals over a uniformly loaded
  * rectangle (Love 1929). Components are 0 = x, 1 = y, 2 = z (into the body);
  * a traction component pushes in the positive direction of its axis.
- * Formulas: shared/REFERENCE.md sections 1-2; each is checked against
+ * Formulas: doc/theory.md sections 1-2; each is checked against
  * quadrature of the point kernels in tests/halfspace_kernels.cc.
  */
 

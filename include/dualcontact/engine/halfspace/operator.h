@@ -26,7 +26,8 @@ namespace dualcontact
      * law needs (1: normal only, 3: with the tangential ones).
      */
     HalfSpaceOperator(const SurfaceGrid &grid, double shear_modulus, double poisson_ratio,
-                      const ContactConstraint &constraint, unsigned int n_components, bool use_fft);
+                      const ContactConstraint &constraint, unsigned int n_components, bool use_fft,
+                      FftPlanning planning = FftPlanning::estimate);
 
     unsigned int n_points() const override { return grid.n_cells(); }
     unsigned int max_components() const override { return matrix->n_components() == 3 ? 3 : 1; }

@@ -8,6 +8,8 @@
 #include <dualcontact/base/choice.h>
 #include <dualcontact/base/input_error.h>
 
+#include <dualcontact/engine/halfspace/influence_operator.h>
+
 #include <deal.II/base/parameter_handler.h>
 
 namespace dualcontact
@@ -28,6 +30,7 @@ namespace dualcontact
     double               grid_side; ///< l [L]
     unsigned int         grid_cells; ///< M
     InfluenceApplication influence_application;
+    FftPlanning          fft_planning;
 
     /** @brief Whether [B] is applied by FFT on this grid. */
     bool use_fft() const
