@@ -15,6 +15,7 @@ namespace dualcontact
       explicit HalfSpaceEngine(const EngineContext &context)
         : scene(context.scene)
         , stamp(context.stamp)
+        , timer(context.timer)
         , grid(scene.body.half_space.grid_side, scene.body.half_space.grid_cells)
         , use_fft(scene.body.half_space.use_fft())
       {
@@ -88,6 +89,7 @@ namespace dualcontact
         summary.add("influence_application", std::string(use_fft ? "fft" : "dense"));
         summary.add("cg_iterations", long(op->cg_iterations));
         summary.add("operator_memory_mb", op->influence().memory_consumption() / 1048576.);
+        summary.add("operator_setup_seconds", section_seconds(timer, "half-space: influence operator"));
       }
 
       std::string timing_line() const override
@@ -101,6 +103,7 @@ namespace dualcontact
     private:
       const SceneParameters             &scene;
       const Stamp                       &stamp;
+      const dealii::TimerOutput         &timer;
       const SurfaceGrid                  grid;
       const bool                         use_fft;
       std::vector<Point<2>>              points;
