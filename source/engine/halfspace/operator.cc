@@ -14,6 +14,7 @@ namespace dualcontact
                                        const unsigned int n_components, const bool use_fft,
                                        const FftPlanning planning)
     : grid(grid)
+    , n_field_components(n_components)
     , matrix(std::make_unique<InfluenceOperator>(
         grid, shear_modulus, poisson_ratio,
         constraint.normal_only && n_components == 1 ? InfluenceComponents::normal_only :
@@ -27,19 +28,30 @@ namespace dualcontact
 
   void HalfSpaceOperator::set_directions(const std::vector<Tensor<1, 3>> &d)
   {
-    frames.resize(d.size());
+    const unsigned int nc = matrix->n_components();
+    frame_axis.assign(n_field_components * nc, Vector<double>(d.size()));
     for (unsigned int k = 0; k < d.size(); ++k)
-      frames[k] = contact_frame(d[k]);
+      {
+        const auto frame = contact_frame(d[k]);
+        for (unsigned int j = 0; j < n_field_components; ++j)
+          for (unsigned int c = 0; c < nc; ++c)
+            frame_axis[j * nc + c][k] = frame[j][matrix->axis(c)];
+      }
   }
 
   void HalfSpaceOperator::to_traction(const SurfaceField &t) const
   {
     const unsigned int n = grid.n_cells(), nc = matrix->n_components();
+    AssertThrow(t.n_components() <= n_field_components,
+                dealii::ExcMessage("more traction components than the operator was made for"));
     traction.reinit(nc * n);
     for (unsigned int c = 0; c < nc; ++c)
       for (unsigned int j = 0; j < t.n_components(); ++j)
-        for (unsigned int k = 0; k < n; ++k)
-          traction[c * n + k] += frames[k][j][matrix->axis(c)] * t(k, j);
+        {
+          const Vector<double> &a = frame_axis[j * nc + c];
+          for (unsigned int k = 0; k < n; ++k)
+            traction[c * n + k] += a[k] * t(k, j);
+        }
   }
 
   void HalfSpaceOperator::compliance(const SurfaceField &t, SurfaceField &u)
@@ -51,8 +63,11 @@ namespace dualcontact
     u.reinit(n, t.n_components());
     for (unsigned int j = 0; j < t.n_components(); ++j)
       for (unsigned int c = 0; c < nc; ++c)
-        for (unsigned int k = 0; k < n; ++k)
-          u(k, j) += frames[k][j][matrix->axis(c)] * response[c * n + k];
+        {
+          const Vector<double> &a = frame_axis[j * nc + c];
+          for (unsigned int k = 0; k < n; ++k)
+            u(k, j) += a[k] * response[c * n + k];
+        }
     ++n_applications;
     application_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

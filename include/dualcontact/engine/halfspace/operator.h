@@ -30,7 +30,7 @@ namespace dualcontact
                       FftPlanning planning = FftPlanning::estimate);
 
     unsigned int n_points() const override { return grid.n_cells(); }
-    unsigned int max_components() const override { return matrix->n_components() == 3 ? 3 : 1; }
+    unsigned int max_components() const override { return n_field_components; }
     void         compliance(const SurfaceField &t, SurfaceField &u) override;
     void         stiffness(const SurfaceField &u, SurfaceField &t) override;
     const Vector<double> &point_areas() const override { return areas; }
@@ -51,11 +51,17 @@ namespace dualcontact
     unsigned int cg_iterations = 0;
 
   private:
-    const SurfaceGrid                        grid;
-    std::unique_ptr<InfluenceOperator>       matrix;
-    std::vector<std::array<Tensor<1, 3>, 3>> frames;
-    Vector<double>                           areas;
-    mutable Vector<double>                   traction, response;
+    const SurfaceGrid                  grid;
+    const unsigned int                 n_field_components;
+    std::unique_ptr<InfluenceOperator> matrix;
+    /**
+     * frame_axis[j * nc + c][k]: the Cartesian component axis(c) of frame
+     * vector j at cell k, one contiguous array per pair (streamed, not
+     * gathered, on the large grids).
+     */
+    std::vector<Vector<double>> frame_axis;
+    Vector<double>              areas;
+    mutable Vector<double>      traction, response;
 
     /** The Cartesian traction blocks of [B]'s components from a frame field. */
     void to_traction(const SurfaceField &t) const;
