@@ -87,7 +87,7 @@ foreach(file ${case_files})
     list(APPEND files ${out}/${f})
   endforeach()
   foreach(placeholder "@PYTHON@|${PYTHON3}" "@TESTS@|${CMAKE_CURRENT_SOURCE_DIR}"
-                      "@CLI_OUT@|${CLI_OUT}/cli" "@OUT@|${out}")
+                      "@CLI_OUT@|${CLI_OUT}/cli" "@SCENE_OUT@|${CLI_OUT}/scene" "@OUT@|${out}")
     string(REPLACE "|" ";" pair "${placeholder}")
     list(GET pair 0 from)
     list(GET pair 1 to)
@@ -110,6 +110,7 @@ foreach(scene ${scene_files})
   set(out ${CLI_OUT}/scene/${name})
   add_run(scene/${name} 0 COMMAND ${DC} --output ${out} ${scene} EXPECT "converged after"
           FILES ${out}/summary.json ${out}/history.csv)
+  set_tests_properties(scene/${name} PROPERTIES FIXTURES_SETUP scene_${name})
 endforeach()
 
 # --- The layout's limits: no library file over 400 lines, no function over 80

@@ -88,6 +88,8 @@ namespace dualcontact
                 solve_for_force();
               else
                 outcome.result = solve_at_depth(outcome.depth, 1).iteration;
+              if (scene.loading.has_tangential_shift() && outcome.result.converged)
+                shift_tangentially();
             }
           catch (const LinearSolverFailure &e)
             {
@@ -164,6 +166,33 @@ namespace dualcontact
           {
             outcome.result.converged   = false;
             outcome.result.stop_reason = "load step cap: the force did not reach its target";
+          }
+      }
+
+      /**
+       * The static tangential problem: the stamp moves rigidly by the shift
+       * in equal steps at the depth reached; within a step a sticking point
+       * moves with it. The gap is not moved with the stamp (a small shift,
+       * as in Cattaneo-Mindlin).
+       */
+      void shift_tangentially()
+      {
+        const auto        &loading = scene.loading;
+        const unsigned int steps   = loading.tangential_steps;
+        Tensor<1, 3>       increment;
+        increment[0] = loading.tangential_shift[0] / steps;
+        increment[1] = loading.tangential_shift[1] / steps;
+        for (unsigned int s = 1; s <= steps && outcome.result.converged; ++s)
+          {
+            SurfaceField target = form->state().displacement;
+            for (unsigned int k = 0; k < target.n_points(); ++k)
+              {
+                const auto frame = contact_frame(constraint.direction[k]);
+                for (unsigned int j = 1; j < target.n_components(); ++j)
+                  target(k, j) += increment * frame[j];
+              }
+            form->set_tangential_target(target);
+            outcome.result = solve_at_depth(outcome.depth, outcome.load_steps + 1).iteration;
           }
       }
 

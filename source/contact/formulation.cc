@@ -9,6 +9,7 @@ namespace dualcontact
     : surface(body)
     , law(law)
     , gap(gap)
+    , tangential_target(gap.size(), law.n_components())
   {}
 
   void Formulation::classify(const std::vector<bool> &in_contact)
@@ -43,6 +44,8 @@ namespace dualcontact
         for (unsigned int k = 0; k < n_points(); ++k)
           {
             r(k, 0) -= gap[k];
+            for (unsigned int j = 1; j < p.n_components(); ++j)
+              r(k, j) -= tangential_target(k, j);
             in_contact[k] = p(k, 0) < 0;
           }
         classify(in_contact);

@@ -24,6 +24,19 @@ namespace dualcontact
                       "[-] Relative tolerance on the total force (Mode = force).");
     prm.declare_entry("Maximum load steps", "50", Integer(1, 10000),
                       "[-] Cap on the outer iterations on delta (Mode = force).");
+    for (const char *axis : {"x1", "x2"})
+      prm.declare_entry(std::string("Tangential shift ") + axis, "0",
+                        Double(-Double::max_double_value),
+                        std::string("[L] After the normal load, the stamp moves rigidly by "
+                                    "this much along ") +
+                          axis +
+                          " (the static tangential problem of Cattaneo and "
+                          "Mindlin); needs a contact law with friction.");
+    prm.declare_entry("Tangential steps", "1", Integer(1, 100000),
+                      "[-] Equal increments the tangential shift is applied in. With "
+                      "friction the answer depends on the path: within each step a "
+                      "sticking point moves with the stamp, a slipping one carries "
+                      "the friction bound.");
     prm.leave_subsection();
   }
 
@@ -35,6 +48,9 @@ namespace dualcontact
     force           = prm.get_double("Force");
     force_tolerance = prm.get_double("Force tolerance");
     max_load_steps  = prm.get_integer("Maximum load steps");
+    tangential_shift[0] = prm.get_double("Tangential shift x1");
+    tangential_shift[1] = prm.get_double("Tangential shift x2");
+    tangential_steps    = prm.get_integer("Tangential steps");
     prm.leave_subsection();
     require(mode != LoadingMode::force || force > 0, locate, "Loading/Force",
             "must be > 0 when Mode = force");

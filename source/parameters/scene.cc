@@ -23,6 +23,20 @@ namespace dualcontact
     solver.parse(prm, locate);
     output.parse(prm);
 
+    const bool friction = contact.law->n_components() > 1;
+    require(!friction || contact.algorithm == Algorithm::primal, locate, "Contact/Algorithm",
+            "the contact law '" + contact.law_name +
+              "' needs the primal algorithm (the dual form prescribes the normal "
+              "displacement only)");
+    require(!friction || body.engine == Engine::half_space, locate, "Contact/Law",
+            "'" + contact.law_name +
+              "' is available on the half-space engine so far (a finite-element "
+              "body maps normal tractions only)");
+    require(friction || !loading.has_tangential_shift(), locate,
+            loading.tangential_shift[0] != 0 ? "Loading/Tangential shift x1" :
+                                               "Loading/Tangential shift x2",
+            "a tangential shift needs a contact law with friction (Contact/Law = coulomb)");
+
     if (body.engine == Engine::finite_element)
       // Q1/Q2 displacement elements lock as nu -> 0.5 (doc/theory.md).
       require(material.poisson_ratio < 0.5, locate, "Material/Poisson ratio",

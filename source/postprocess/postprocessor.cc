@@ -8,6 +8,7 @@
 #define DUALCONTACT_POSTPROCESSORS(X) \
   X(contact_measures)                 \
   X(closed_form_comparison)           \
+  X(friction)                         \
   X(tolerance_check)                  \
   X(profiles)                         \
   X(fields)                           \

@@ -7,6 +7,7 @@
  * iteration/ take and the driver repeats.
  *
  * - primal: x = traction (pressure p <= 0), r = u(p) - g, bound 0       (1.3)
+ *   with friction also r_T = u_T - u_T^target                          (4.4)
  * - dual:   x = displacement (u_N), r = sigma_N(u_N), bound g           (2.4)
  * The projection P is the contact law's.
  */
@@ -44,6 +45,14 @@ namespace dualcontact
     /** @brief The gap g may change (prescribed force moves the stamp). */
     void set_gap(const Vector<double> &new_gap) { gap = new_gap; }
 
+    /**
+     * @brief The tangential displacement a sticking point must have
+     * (components 1, 2 in the contact frame; zero at first): the stamp's
+     * rigid tangential motion added to where the point was at the last load
+     * step, so that stick means no slip within the step.
+     */
+    void set_tangential_target(const SurfaceField &target) { tangential_target = target; }
+
     const SurfaceState &state() const { return current; }
     unsigned int        n_points() const { return surface.n_points(); }
     unsigned int        n_components() const { return law.n_components(); }
@@ -52,6 +61,7 @@ namespace dualcontact
     SurfaceOperator  &surface;
     const ContactLaw &law;
     Vector<double>    gap;
+    SurfaceField      tangential_target;
     SurfaceState      current;
 
     /** @brief What the normal component of x may not exceed. */

@@ -28,6 +28,10 @@ namespace dualcontact
     double       force; ///< total normal force, for mode = force [S L^2]
     double       force_tolerance; ///< relative tolerance on the force
     unsigned int max_load_steps; ///< outer iterations on delta
+    double       tangential_shift[2]; ///< rigid tangential motion of the stamp after the normal load [L]
+    unsigned int tangential_steps; ///< equal increments it is applied in
+
+    bool has_tangential_shift() const { return tangential_shift[0] != 0 || tangential_shift[1] != 0; }
 
     static void declare(dealii::ParameterHandler &prm);
     void        parse(dealii::ParameterHandler &prm, const EntryLocator &locate);

@@ -1,7 +1,9 @@
 #include <dualcontact/contact/law/contact_law.h>
 
 // Every contact law; each file of this folder defines its register_<name>.
-#define DUALCONTACT_CONTACT_LAWS(X, arg) X(frictionless, arg)
+#define DUALCONTACT_CONTACT_LAWS(X, arg) \
+  X(frictionless, arg)                  \
+  X(coulomb, arg)
 
 namespace dualcontact
 {

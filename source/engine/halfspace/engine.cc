@@ -66,7 +66,17 @@ namespace dualcontact
             uz.push_back(grid.sample(u[2], xi, 0.));
             gap.push_back(grid.sample(c.gap, xi, 0.));
           }
-        return Columns{{"x", x}, {"pressure", pressure}, {"u_x", ux}, {"u_y", uy}, {"u_z", uz}, {"gap", gap}};
+        Columns columns{{"x", x}, {"pressure", pressure}, {"u_x", ux}, {"u_y", uy}, {"u_z", uz}, {"gap", gap}};
+        if (state.traction.n_components() == 3)
+          for (unsigned int j = 1; j < 3; ++j)
+            {
+              const Vector<double> q = state.traction.component(j);
+              std::vector<double>  column;
+              for (const double xi : x)
+                column.push_back(grid.sample(q, xi, 0.));
+              columns.emplace_back("traction_t" + std::to_string(j), column);
+            }
+        return columns;
       }
 
       void write_fields(const std::string &dir, const SurfaceState &state,
@@ -77,9 +87,23 @@ namespace dualcontact
         for (auto &v : magnitude)
           v = 0. - v;
         const Vector<double> contact = state.sets.contact_indicator();
-        write_surface_vtu(dir + "/surface.vtu", grid,
-                          {{"pressure", &magnitude}, {"u_x", &u[0]}, {"u_y", &u[1]},
-                           {"u_z", &u[2]}, {"gap", &c.gap}, {"contact", &contact}});
+        std::vector<std::pair<std::string, const Vector<double> *>> fields{
+          {"pressure", &magnitude}, {"u_x", &u[0]}, {"u_y", &u[1]},
+          {"u_z", &u[2]},           {"gap", &c.gap}, {"contact", &contact}};
+        // With friction: the tangential traction in the contact frame and
+        // the status, 0 separated, 1 stick, 2 slip.
+        std::vector<Vector<double>> friction;
+        if (state.traction.n_components() == 3)
+          {
+            friction = {state.traction.component(1), state.traction.component(2),
+                        Vector<double>(grid.n_cells())};
+            for (unsigned int k = 0; k < grid.n_cells(); ++k)
+              friction[2][k] = state.sets.stick.is_element(k) ? 1. : state.sets.slip.is_element(k) ? 2. : 0.;
+            fields.insert(fields.end(), {{"traction_t1", &friction[0]},
+                                         {"traction_t2", &friction[1]},
+                                         {"status", &friction[2]}});
+          }
+        write_surface_vtu(dir + "/surface.vtu", grid, fields);
       }
 
       void add_to_summary(Summary &summary) const override

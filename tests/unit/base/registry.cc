@@ -15,7 +15,7 @@ int main()
 {
   CHECK(stamp_registry().selection() == "sphere|paraboloid|flat punch|plane|expression");
   CHECK(scheme_registry().selection() == "first order|accelerated");
-  CHECK(contact_law_registry().selection() == "frictionless");
+  CHECK(contact_law_registry().selection() == "frictionless|coulomb");
   CHECK(body_shape_registry().selection() == "block|cylinder|hemisphere|gmsh");
 
   const StampParameters paraboloid{"paraboloid", 2., ""};

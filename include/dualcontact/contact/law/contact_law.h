@@ -26,6 +26,9 @@ namespace dualcontact
     /** @brief 1 (normal only) or 3 (normal and two tangential). */
     virtual unsigned int n_components() const = 0;
 
+    /** @brief f of a friction law; 0 without friction. */
+    virtual double friction_coefficient() const { return 0; }
+
     /**
      * @brief Project @p x in place: its normal component onto <= @p normal_bound
      * (p <= 0 for the primal iteration, u_N <= delta_N for the dual), the

@@ -1,0 +1,71 @@
+#include <dualcontact/postprocess/postprocessor.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace dualcontact
+{
+  namespace
+  {
+    /**
+     * With a friction law: the tangential force, the stick and slip areas,
+     * and beside them Cattaneo-Mindlin's stick radius c = a (1 - Q/(fP))^(1/3)
+     * for the contact radius a and force ratio found (exact where the
+     * normal-tangential coupling vanishes, nu = 0.5).
+     */
+    class Friction : public Postprocessor
+    {
+    public:
+      std::vector<std::string> execute(const RunContext &context, Summary &summary) override
+      {
+        const ContactLaw &law = *context.scene.contact.law;
+        if (law.n_components() == 1)
+          return {};
+        const SurfaceState   &state    = context.state;
+        const Vector<double> &areas    = context.engine.body().point_areas();
+        const double          symmetry = context.engine.symmetry_factor();
+        Tensor<1, 3>          force;
+        double                stick = 0, slip = 0;
+        for (unsigned int k = 0; k < state.traction.n_points(); ++k)
+          {
+            const auto frame = contact_frame(context.constraint.direction[k]);
+            for (unsigned int j = 1; j < 3; ++j)
+              force += symmetry * areas[k] * state.traction(k, j) * frame[j];
+            stick += state.sets.stick.is_element(k) ? symmetry * areas[k] : 0.;
+            slip += state.sets.slip.is_element(k) ? symmetry * areas[k] : 0.;
+          }
+        const double f     = law.friction_coefficient();
+        const double P     = summary.number("total_force");
+        const double Q     = std::hypot(force[0], force[1]);
+        const double ratio = f * P > 0 ? Q / (f * P) : 0.;
+        const double a     = summary.number("contact_radius");
+        const double c     = std::sqrt(stick / M_PI);
+        const double c_cm  = a * std::cbrt(1 - std::min(ratio, 1.));
+        summary.add("friction_coefficient", f);
+        summary.add("tangential_force_x", force[0]);
+        summary.add("tangential_force_y", force[1]);
+        summary.add("tangential_force_ratio", ratio);
+        summary.add("stick_area", stick);
+        summary.add("slip_area", slip);
+        summary.add("stick_radius", c);
+        summary.add("cattaneo_mindlin_stick_radius", c_cm);
+        if (!context.outcome.failure.empty() || P == 0)
+          return {};
+        std::ostringstream q, areas_line, radius;
+        q << "tangential force " << std::setw(10) << format_number(force[0]) << " (x1) "
+          << std::setw(10) << format_number(force[1]) << " (x2), Q/(f P) = " << format_number(ratio, 4);
+        areas_line << "stick area     " << std::setw(12) << format_number(stick) << "   slip area "
+                   << format_number(slip);
+        radius << "stick radius   " << std::setw(12) << format_number(c) << "   Cattaneo-Mindlin "
+               << format_number(c_cm);
+        return {q.str(), areas_line.str(), radius.str()};
+      }
+    };
+  } // namespace
+
+  std::unique_ptr<Postprocessor> make_friction()
+  {
+    return std::make_unique<Friction>();
+  }
+} // namespace dualcontact

@@ -1,0 +1,58 @@
+// The Coulomb law alone: three components; the projection (1.3) + (4.5)
+// leaves a traction inside the friction disc unchanged, brings one outside
+// back to the disc's edge along its own direction, and leaves nothing where
+// the normal traction is tensile; a point in contact on the disc's edge
+// slips, one inside sticks; f = 0 allows no tangential traction at all.
+
+#include <dualcontact/contact/law/contact_law.h>
+
+#include "../check.h"
+
+using namespace dualcontact;
+
+namespace
+{
+  std::unique_ptr<ContactLaw> coulomb(const double f)
+  {
+    dealii::ParameterHandler prm;
+    contact_law_registry().declare_parameters(prm);
+    prm.enter_subsection("Coulomb");
+    prm.set("Friction coefficient", f);
+    prm.leave_subsection();
+    return contact_law_registry().create("coulomb", prm);
+  }
+} // namespace
+
+int main()
+{
+  const auto law = coulomb(0.5);
+  CHECK(law->n_components() == 3);
+  CHECK(law->friction_coefficient() == 0.5);
+
+  SurfaceField   x(4, 3);
+  Vector<double> bound(4); // the primal bound: p <= 0
+  x(0, 0) = -2, x(0, 1) = 0.6, x(0, 2) = -0.8;  // |t| = 1 = f |p|: on the edge
+  x(1, 0) = -2, x(1, 1) = 0.3, x(1, 2) = 0.4;   // inside
+  x(2, 0) = -1, x(2, 1) = 3.0, x(2, 2) = -4.0;  // outside: to radius 0.5
+  x(3, 0) = 0.7, x(3, 1) = 0.2, x(3, 2) = 0.1;  // tensile: nothing stays
+  law->project(x, bound);
+  CHECK(x(0, 1) == 0.6 && x(0, 2) == -0.8);
+  CHECK(x(1, 1) == 0.3 && x(1, 2) == 0.4);
+  CHECK(std::abs(std::hypot(x(2, 1), x(2, 2)) - 0.5) < 1e-15);
+  CHECK(std::abs(x(2, 1) / x(2, 2) + 0.75) < 1e-15); // along its own direction
+  CHECK(x(3, 0) == 0 && x(3, 1) == 0 && x(3, 2) == 0);
+
+  SurfaceState state;
+  state.traction         = x;
+  const ContactSets sets = law->classify(state, {true, true, true, false});
+  CHECK(sets.slip.is_element(0) && sets.stick.is_element(1) && sets.slip.is_element(2));
+  CHECK(sets.separated.is_element(3) && sets.n_in_contact() == 3);
+
+  const auto     frictionless = coulomb(0.);
+  SurfaceField   y(1, 3);
+  Vector<double> zero(1);
+  y(0, 0) = -3, y(0, 1) = 1e-3, y(0, 2) = 2.;
+  frictionless->project(y, zero);
+  CHECK(y(0, 0) == -3 && y(0, 1) == 0 && y(0, 2) == 0);
+  return test::finish();
+}
