@@ -48,14 +48,17 @@ def main():
                 f"| {s['operator_memory_mb']:.1f} | {s['error_total_force']:+.2e} "
                 f"| {s['error_max_pressure']:+.2e} | {s['error_contact_radius']:+.2e} |")
             print(rows[-1], flush=True)
-        # The same grid under the accelerated scheme (Section 3).
-        a = run(args.build, m, "fft", "accelerated")
-        scheme_rows.append(
-            f"| {m} | {s['iterations']} | {a['iterations']} "
-            f"| {a['iterations'] / s['iterations']:.2f} | {s['wall_seconds']:.2f} "
-            f"| {a['wall_seconds']:.2f} | {a['total_force'] / s['total_force'] - 1:+.1e} "
-            f"| {a['max_pressure'] / s['max_pressure'] - 1:+.1e} |")
-        print(scheme_rows[-1], flush=True)
+        # The same grid under the other schemes.
+        for scheme in ("accelerated", "conjugate gradient"):
+            a = run(args.build, m, "fft", scheme)
+            scheme_rows.append(
+                f"| {m} | {scheme} | {s['iterations']} | {a['iterations']} "
+                f"| {a['iterations'] / s['iterations']:.2f} "
+                f"| {a['operator_applications'] / s['operator_applications']:.2f} "
+                f"| {s['wall_seconds']:.2f} "
+                f"| {a['wall_seconds']:.2f} | {a['total_force'] / s['total_force'] - 1:+.1e} "
+                f"| {a['max_pressure'] / s['max_pressure'] - 1:+.1e} |")
+            print(scheme_rows[-1], flush=True)
         m *= 2
 
     text = "\n".join([
@@ -75,16 +78,19 @@ def main():
         "mark (VmHWM), '[B] MB' what the operator itself holds.",
         "",
         header, rule, *rows, "",
-        "## First-order against accelerated scheme",
+        "## The schemes against the first-order one",
         "",
-        "`Solver/Scheme = accelerated` (Nesterov momentum, restarted when a "
-        "step goes uphill or the steps shrink; 0.9 of its own limit 1/lambda_max) on the same FFT runs; the "
-        "last two columns are the accelerated answer relative to the first-order "
-        "one (both stop at eps = 1e-6, so they agree to about that).",
+        "On the same FFT runs: `Solver/Scheme = accelerated` (Nesterov momentum, "
+        "restarted when a step goes uphill or the steps shrink; 0.9 of its own "
+        "limit 1/lambda_max) and `conjugate gradient` (projected conjugate "
+        "gradients after Polonsky and Keer: no step, two [B] applications per "
+        "iteration, so the ratio of applications is the fair one). The last two "
+        "columns are the scheme's answer relative to the first-order one (all "
+        "stop at eps = 1e-6, so they agree to about that).",
         "",
-        "| M | first-order iterations | accelerated iterations | ratio "
-        "| first-order wall s | accelerated wall s | force diff | p_max diff |",
-        "|" + "---|" * 8, *scheme_rows, ""])
+        "| M | scheme | first-order iterations | its iterations | ratio "
+        "| ratio of [B] applications | first-order wall s | its wall s | force diff | p_max diff |",
+        "|" + "---|" * 10, *scheme_rows, ""])
     with open(os.path.join(TOP, "doc", "benchmark_halfspace.md"), "w") as f:
         f.write(text)
     print("written to doc/benchmark_halfspace.md")

@@ -1,3 +1,4 @@
+#include <dualcontact/app/progress.h>
 #include <dualcontact/app/run_scene.h>
 #include <dualcontact/engine/engine.h>
 #include <dualcontact/iteration/driver.h>
@@ -57,7 +58,7 @@ namespace dualcontact
     {
     public:
       ContactSolve(const SceneParameters &scene, ContactEngine &engine, const std::string &dir,
-                   const bool root)
+                   const bool root, std::ostream &screen)
         : scene(scene)
         , engine(engine)
         , directory(dir)
@@ -66,6 +67,7 @@ namespace dualcontact
         , form(make_formulation(scene.contact.algorithm, engine.body(), *scene.contact.law,
                                 constraint.gap))
         , scheme(scheme_registry().create(scene.solver.scheme))
+        , progress(screen, scene.output.progress_interval)
       {
         outcome.depth = scene.loading.depth;
         if (root)
@@ -80,9 +82,10 @@ namespace dualcontact
           dealii::TimerOutput::Scope scope(timer, "contact solve");
           try
             {
-              outcome.step = scene.solver.step_size;
+              outcome.step = scheme->uses_step() ? scene.solver.step_size : 0.;
               // The step-size estimate solves too: inside, so a failed solve is reported.
-              if (scene.solver.step_meaning == StepMeaning::fraction_of_stable_limit)
+              if (scheme->uses_step() &&
+                  scene.solver.step_meaning == StepMeaning::fraction_of_stable_limit)
                 outcome.step *= stable_step_limit(*form) * scheme->stable_step_factor();
               if (scene.loading.mode == LoadingMode::force)
                 solve_for_force();
@@ -129,6 +132,7 @@ namespace dualcontact
       std::unique_ptr<Formulation>     form;
       std::unique_ptr<Scheme>          scheme;
       std::unique_ptr<HistoryWriter>   history;
+      ProgressReport                   progress;
       SurfaceField                     x;
       unsigned int                     next_iteration = 0;
 
@@ -207,6 +211,7 @@ namespace dualcontact
           columns = engine.profile(state, constraint);
         if (!root)
           return;
+        progress.update(rec);
         history->write(rec, outcome.load_steps, outcome.depth, 0. - engine.at_centre(state.pressure()));
         if (profile)
           {
@@ -260,7 +265,12 @@ namespace dualcontact
     dealii::TimerOutput timer(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
     const auto          stamp  = make_stamp(scene.stamp);
     const auto          engine = make_engine({scene, cl.scene_file, *stamp, comm, locate, timer});
-    ContactSolve        solve(scene, *engine, dir, root);
+    out << "dualcontact: " << cl.scene_file << " -> " << dir << "/\n"
+        << "  " << engine->describe() << ", " << algorithm_choices.name(scene.contact.algorithm)
+        << " iteration, " << condition_choices.name(scene.contact.condition)
+        << " condition, stamp " << scene.stamp.shape << ", depth "
+        << format_number(scene.loading.depth) << std::endl;
+    ContactSolve solve(scene, *engine, dir, root, std::cout);
     solve.run(timer);
     solve.outcome.started = started;
 
@@ -276,12 +286,10 @@ namespace dualcontact
       write_file_atomically(dir + "/summary.json", [&](std::ostream &o) { summary.write_json(o); });
 
     const IterationResult &result = solve.outcome.result;
-    out << "dualcontact: " << cl.scene_file << " -> " << dir << "/\n"
-        << "  " << engine->describe() << ", " << algorithm_choices.name(scene.contact.algorithm)
-        << " iteration, " << condition_choices.name(scene.contact.condition)
-        << " condition, stamp " << scene.stamp.shape << ", depth "
-        << format_number(solve.outcome.depth) << "\n"
-        << "  " << (result.converged ? "converged" : "NOT converged") << " after "
+    if (scene.loading.mode == LoadingMode::force)
+      out << "  depth found " << format_number(solve.outcome.depth) << " after "
+          << solve.outcome.load_steps << " load steps\n";
+    out << "  " << (result.converged ? "converged" : "NOT converged") << " after "
         << solve.outcome.iterations << " iterations (" << result.stop_reason << "), step rho = "
         << format_number(solve.outcome.step, 4) << "\n";
     for (const auto &line : lines)

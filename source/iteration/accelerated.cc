@@ -30,7 +30,7 @@ namespace dualcontact
         previous_speed                   = 0;
       }
 
-      void advance(const Formulation &form, const double rho, const SurfaceField &r,
+      void advance(Formulation &form, const double rho, const SurfaceField &r,
                    SurfaceField &x) override
       {
         projected_step(form, rho, x, r, step_point);

@@ -11,7 +11,7 @@ namespace dualcontact
       double stable_step_factor() const override { return 1.; }
       bool   monotone() const override { return true; }
       void   start(const SurfaceField &) override {}
-      void   advance(const Formulation &form, const double rho, const SurfaceField &r,
+      void   advance(Formulation &form, const double rho, const SurfaceField &r,
                      SurfaceField &x) override
       {
         projected_step(form, rho, x, r, next);

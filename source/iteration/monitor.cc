@@ -24,7 +24,7 @@ namespace dualcontact
   {
     const Vector<double> &t = state.traction.values();
     const unsigned int    n = state.traction.n_points();
-    IterationRecord       rec{N, 0., 0., 0., state.sets.n_in_contact()};
+    IterationRecord       rec{N, 0., 0., 0., state.sets.n_in_contact(), 0., 0.};
     for (unsigned int k = 0; k < n; ++k)
       rec.pressure_norm += std::abs(t[k]); // the normal block comes first
     if (previous_traction.size() == t.size())
@@ -35,6 +35,11 @@ namespace dualcontact
           rec.max_change = (std::isnan(d) || d > rec.max_change) ? d : rec.max_change;
           rec.sum_change += d;
         }
+    if (previous_traction.size() == t.size())
+      rec.rule_measure = rule_measure(rec);
+    const bool local = settings.stopping_rule == StoppingRule::local;
+    rec.threshold    = settings.tolerance * (!settings.relative_tolerance ? 1. :
+                                             local ? t.linfty_norm() : rec.pressure_norm);
     return rec;
   }
 
@@ -91,7 +96,7 @@ namespace dualcontact
   {
     IterationResult result;
     result.iterations  = n;
-    result.last_change = rule_measure(rec);
+    result.last_change = rec.rule_measure;
     const auto rule    = settings.stopping_rule;
     if (const auto reason = divergence(n, rec))
       {
@@ -99,12 +104,9 @@ namespace dualcontact
         result.stop_reason = "diverged: " + *reason;
         return result;
       }
-    const double scale = !settings.relative_tolerance   ? 1. :
-                         rule == StoppingRule::local ? state.traction.values().linfty_norm() :
-                                                        rec.pressure_norm;
     // A change of exactly zero is a fixed point, also when the relative
     // threshold is zero (no contact, p = 0).
-    if (result.last_change < settings.tolerance * scale || result.last_change == 0)
+    if (result.last_change < rec.threshold || result.last_change == 0)
       {
         result.converged   = true;
         result.stop_reason = stopping_rule_choices.name(rule);

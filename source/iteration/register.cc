@@ -4,7 +4,8 @@
 // defines its register_<name>.
 #define DUALCONTACT_SCHEMES(X, arg) \
   X(first_order, arg)               \
-  X(accelerated, arg)
+  X(accelerated, arg)               \
+  X(conjugate_gradient, arg)
 
 namespace dualcontact
 {

@@ -16,6 +16,11 @@ namespace dualcontact
                       "written besides the final one (Fig. 2 of the paper).");
     prm.declare_entry("Write VTU", "true", dealii::Patterns::Bool(),
                       "Write the surface fields as VTU for ParaView.");
+    prm.declare_entry("Progress interval", "2", dealii::Patterns::Double(0),
+                      "[s] While the iteration runs, a line on the screen at most "
+                      "this often: the stopping rule's measure against its "
+                      "threshold, the points in contact, the time spent and an "
+                      "estimate of the time left. 0: every iteration.");
     prm.declare_entry("Print timings", "true", dealii::Patterns::Bool(),
                       "Print wall-clock timings to the screen (off in tests "
                       "whose screen output is compared).");
@@ -31,6 +36,7 @@ namespace dualcontact
       profile_iterations.push_back(dealii::Utilities::string_to_int(s));
     write_vtu     = prm.get_bool("Write VTU");
     print_timings = prm.get_bool("Print timings");
+    progress_interval = prm.get_double("Progress interval");
     prm.leave_subsection();
   }
 } // namespace dualcontact

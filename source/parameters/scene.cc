@@ -1,3 +1,4 @@
+#include <dualcontact/iteration/scheme.h>
 #include <dualcontact/parameters/scene.h>
 
 namespace dualcontact
@@ -24,6 +25,8 @@ namespace dualcontact
     output.parse(prm);
 
     const bool friction = contact.law->n_components() > 1;
+    require(!friction || scheme_registry().create(solver.scheme)->handles_friction(), locate,
+            "Solver/Scheme", "the scheme '" + solver.scheme + "' does not handle friction");
     require(!friction || contact.algorithm == Algorithm::primal, locate, "Contact/Algorithm",
             "the contact law '" + contact.law_name +
               "' needs the primal algorithm (the dual form prescribes the normal "

@@ -42,6 +42,9 @@ namespace dualcontact
     /** @brief x onto the admissible set: the law's projection with this form's bound. */
     void project(SurfaceField &x) const { law.project(x, normal_bound()); }
 
+    /** @brief What the normal component of x may not exceed: 0 (primal) or g (dual). */
+    const Vector<double> &bound() const { return normal_bound(); }
+
     /** @brief The gap g may change (prescribed force moves the stamp). */
     void set_gap(const Vector<double> &new_gap) { gap = new_gap; }
 
@@ -54,6 +57,8 @@ namespace dualcontact
     void set_tangential_target(const SurfaceField &target) { tangential_target = target; }
 
     const SurfaceState &state() const { return current; }
+    /** @brief The points' areas: the surface operators are self-adjoint in sum_k A_k a_k b_k. */
+    const Vector<double> &point_areas() const { return surface.point_areas(); }
     unsigned int        n_points() const { return surface.n_points(); }
     unsigned int        n_components() const { return law.n_components(); }
 

@@ -35,6 +35,8 @@ namespace dualcontact
     double       max_change; ///< max |p^N - p^{N-1}| over points and components (0 for N = 0)
     double       sum_change; ///< sum |p^N - p^{N-1}|
     unsigned int points_in_contact;
+    double       rule_measure; ///< what the stopping rule compares (0 for N = first)
+    double       threshold; ///< what it is compared with: eps, or eps times the pressure's scale
   };
 
   class ConvergenceMonitor

@@ -34,11 +34,20 @@ namespace dualcontact
      */
     virtual bool monotone() const = 0;
 
+    /** @brief Whether the scheme uses the step rho (else no step estimate is made). */
+    virtual bool uses_step() const { return true; }
+
+    /** @brief Whether it can step a law with tangential components (friction). */
+    virtual bool handles_friction() const { return true; }
+
     /** @brief Begin a run at @p x (forgets any momentum). */
     virtual void start(const SurfaceField &x) = 0;
 
-    /** @brief x <- x^{N+1}, given x = x^N and @p r = r(x^N), with step @p rho. */
-    virtual void advance(const Formulation &form, double rho, const SurfaceField &r,
+    /**
+     * @brief x <- x^{N+1}, given x = x^N and @p r = r(x^N), with step @p rho.
+     * A scheme may apply the form's linear part (apply_linear) itself.
+     */
+    virtual void advance(Formulation &form, double rho, const SurfaceField &r,
                          SurfaceField &x) = 0;
   };
 

@@ -18,6 +18,8 @@ namespace dualcontact
     std::vector<unsigned int> profile_iterations; ///< iterations whose profiles are kept
     bool                      write_vtu;
     bool                      print_timings;
+    double                    progress_interval; ///< [s] between progress lines
+
 
     static void declare(dealii::ParameterHandler &prm);
     void        parse(dealii::ParameterHandler &prm);

@@ -1,0 +1,37 @@
+#pragma once
+
+/**
+ * @file
+ * @brief Long runs talk: a line on the screen every so often while the
+ * iteration works, with the stopping rule's measure against its threshold,
+ * the contact set, the time spent and an estimate of the time left.
+ */
+
+#include <dualcontact/iteration/monitor.h>
+
+#include <chrono>
+#include <ostream>
+
+namespace dualcontact
+{
+  class ProgressReport
+  {
+  public:
+    /** @brief A line at most every @p interval seconds (0: every iteration) to @p out. */
+    ProgressReport(std::ostream &out, double interval);
+
+    /** @brief Called with every record; prints when the interval has passed. */
+    void update(const IterationRecord &record);
+
+  private:
+    using Clock = std::chrono::steady_clock;
+    std::ostream     &out;
+    const double      interval;
+    Clock::time_point start, last_line;
+    /** The record and time of the last line, for the rate of convergence. */
+    IterationRecord   last{};
+    double            last_seconds = 0;
+
+    double seconds_since(Clock::time_point t) const;
+  };
+} // namespace dualcontact

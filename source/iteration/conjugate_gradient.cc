@@ -1,0 +1,107 @@
+#include <dualcontact/iteration/scheme.h>
+
+namespace dualcontact
+{
+  namespace
+  {
+    /**
+     * Projected conjugate gradients (Polonsky and Keer, 1999), written for
+     * either form: minimise 1/2 <x, Ax> - <x, b> over x <= bound, where
+     * r = Ax - b is the form's residual and A its linear part (the compliance
+     * for the primal form, the stiffness for the dual). The inner product is
+     * the area-weighted <a, b> = sum_k A_k a_k b_k, in which both surface maps
+     * are self-adjoint (on a finite-element surface the nodal areas differ,
+     * and the plain dot product would make A unsymmetric and CG stall).
+     *
+     * The free points (x below its bound: in contact for the primal form,
+     * separated for the dual) take a conjugate-gradient step with the exact
+     * line minimum along the direction; the step is projected onto the bound;
+     * a bound point whose residual pulls it off the bound is freed by a
+     * gradient step of the same length, and the conjugacy restarts. Each
+     * iteration applies A once more than the driver's evaluation; no step
+     * estimate is needed. Normal component only (frictionless).
+     */
+    class ConjugateGradient : public Scheme
+    {
+    public:
+      double stable_step_factor() const override { return 1.; }
+      bool   monotone() const override { return false; }
+      bool   uses_step() const override { return false; }
+      bool   handles_friction() const override { return false; }
+
+      void start(const SurfaceField &x) override
+      {
+        direction.reinit(x.n_points(), x.n_components());
+        previous_norm = 1;
+        conjugate     = false;
+      }
+
+      void advance(Formulation &form, double, const SurfaceField &r, SurfaceField &x) override
+      {
+        const Vector<double> &bound = form.bound(), &w = form.point_areas();
+        const Vector<double> &v = x.values(), &g = r.values();
+        auto free = [&](const unsigned int i) { return v[i] < bound[i]; };
+        // The direction on the free points, conjugate to the last one.
+        double norm = 0;
+        for (unsigned int i = 0; i < v.size(); ++i)
+          norm += free(i) ? w[i] * g[i] * g[i] : 0.;
+        const double beta = conjugate && previous_norm > 0 ? norm / previous_norm : 0.;
+        Vector<double> &d = direction.values();
+        for (unsigned int i = 0; i < v.size(); ++i)
+          d[i] = free(i) ? -g[i] + beta * d[i] : 0.;
+        previous_norm = norm;
+        double tau    = line_minimum(form, g, free);
+        if (!(tau > 0))
+          {
+            // Nothing free to step on (no contact at all in the primal form):
+            // a gradient step, for the bound points the residual pulls in.
+            for (unsigned int i = 0; i < v.size(); ++i)
+              d[i] = g[i] > 0 ? -g[i] : 0.;
+            tau = line_minimum(form, g, [&](const unsigned int i) { return g[i] > 0; });
+          }
+        x.values().add(tau, d);
+        form.project(x);
+        // Bound points whose residual pulls them back into the admissible
+        // set are freed by a gradient step of the same length; the
+        // conjugacy restarts then.
+        conjugate = true;
+        for (unsigned int i = 0; i < v.size(); ++i)
+          if (!free(i) && g[i] > 0)
+            {
+              x.values()[i] -= tau * g[i];
+              conjugate = false;
+            }
+        form.project(x);
+      }
+
+    private:
+      /** tau minimising the quadratic along the direction, over the points @p on. */
+      template <typename Predicate>
+      double line_minimum(Formulation &form, const Vector<double> &g, const Predicate &on)
+      {
+        form.apply_linear(direction, image);
+        const Vector<double> &d = direction.values(), &q = image.values(), &w = form.point_areas();
+        double                along = 0, curvature = 0;
+        for (unsigned int i = 0; i < d.size(); ++i)
+          if (on(i))
+            along -= w[i] * g[i] * d[i], curvature += w[i] * q[i] * d[i];
+        return curvature > 0 ? along / curvature : 0.;
+      }
+
+      SurfaceField direction, image;
+      double       previous_norm = 1;
+      bool         conjugate     = false;
+    };
+  } // namespace
+
+  void register_conjugate_gradient(SchemeRegistry &registry)
+  {
+    registry.add({"conjugate gradient",
+                  "projected conjugate gradients after Polonsky and Keer: a "
+                  "conjugate step with the exact line minimum on the free points, "
+                  "no step estimate, two operator applications per iteration; "
+                  "without friction",
+                  [] { return std::make_unique<ConjugateGradient>(); },
+                  {}});
+  }
+} // namespace dualcontact
