@@ -25,6 +25,17 @@ namespace test
     return *law;
   }
 
+  /** The Coulomb law with friction coefficient @p f, made as a scene makes it. */
+  inline std::unique_ptr<ContactLaw> coulomb(const double f)
+  {
+    dealii::ParameterHandler prm;
+    contact_law_registry().declare_parameters(prm);
+    prm.enter_subsection("Coulomb");
+    prm.set("Friction coefficient", f);
+    prm.leave_subsection();
+    return contact_law_registry().create("coulomb", prm);
+  }
+
   /** The stamp @p shape (R = 1, or a punch of radius 0.3) on an M x M grid of side 1. */
   struct HalfSpaceProblem
   {

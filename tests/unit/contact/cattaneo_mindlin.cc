@@ -23,16 +23,6 @@ namespace
 {
   const double G = 1, nu = 0.5, R = 1, depth = 0.09, shift = 0.01;
 
-  std::unique_ptr<ContactLaw> coulomb(const double f)
-  {
-    dealii::ParameterHandler prm;
-    contact_law_registry().declare_parameters(prm);
-    prm.enter_subsection("Coulomb");
-    prm.set("Friction coefficient", f);
-    prm.leave_subsection();
-    return contact_law_registry().create("coulomb", prm);
-  }
-
   struct Outcome
   {
     SurfaceState state;
@@ -83,7 +73,7 @@ namespace
 int main()
 {
   const double f   = 0.2;
-  const auto   law = coulomb(f);
+  const auto   law = test::coulomb(f);
   std::vector<double> errors;
   for (const unsigned m : {32u, 64u, 128u})
     {
@@ -122,7 +112,7 @@ int main()
 
   // f = 0: the frictionless answer, no tangential traction.
   {
-    const auto    none = coulomb(0.);
+    const auto    none = test::coulomb(0.);
     const Outcome o    = solve(32, *none);
     test::HalfSpaceProblem plain(32, "paraboloid", Condition::normal_gap, depth, G, nu);
     auto                   form = plain.form(Algorithm::primal);
@@ -136,7 +126,7 @@ int main()
   }
   // A very large f: everything in contact sticks and moves with the stamp.
   {
-    const auto    glue = coulomb(1e3);
+    const auto    glue = test::coulomb(1e3);
     const Outcome o    = solve(32, *glue);
     double        worst = 0;
     for (unsigned k = 0; k < o.state.traction.n_points(); ++k)

@@ -7,25 +7,13 @@
 #include <dualcontact/contact/law/contact_law.h>
 
 #include "../check.h"
+#include "../halfspace_problem.h"
 
 using namespace dualcontact;
 
-namespace
-{
-  std::unique_ptr<ContactLaw> coulomb(const double f)
-  {
-    dealii::ParameterHandler prm;
-    contact_law_registry().declare_parameters(prm);
-    prm.enter_subsection("Coulomb");
-    prm.set("Friction coefficient", f);
-    prm.leave_subsection();
-    return contact_law_registry().create("coulomb", prm);
-  }
-} // namespace
-
 int main()
 {
-  const auto law = coulomb(0.5);
+  const auto law = test::coulomb(0.5);
   CHECK(law->n_components() == 3);
   CHECK(law->friction_coefficient() == 0.5);
 
@@ -48,7 +36,7 @@ int main()
   CHECK(sets.slip.is_element(0) && sets.stick.is_element(1) && sets.slip.is_element(2));
   CHECK(sets.separated.is_element(3) && sets.n_in_contact() == 3);
 
-  const auto     frictionless = coulomb(0.);
+  const auto     frictionless = test::coulomb(0.);
   SurfaceField   y(1, 3);
   Vector<double> zero(1);
   y(0, 0) = -3, y(0, 1) = 1e-3, y(0, 2) = 2.;
