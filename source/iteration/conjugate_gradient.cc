@@ -99,7 +99,7 @@ namespace dualcontact
     registry.add({"conjugate gradient",
                   "projected conjugate gradients after Polonsky and Keer: a "
                   "conjugate step with the exact line minimum on the free points, "
-                  "no step estimate, two operator applications per iteration; "
+                  "no step estimate, two operator applications per iteration, "
                   "without friction",
                   [] { return std::make_unique<ConjugateGradient>(); },
                   {}});

@@ -82,9 +82,9 @@ namespace dualcontact
   void register_coulomb(ContactLawRegistry &registry)
   {
     registry.add({"coulomb",
-                  "Coulomb friction, |sigma_T| <= f |sigma_N| (Section 4, example 2): "
+                  "Coulomb friction, |sigma_T| <= f |sigma_N| (Section 4, example 2), "
                   "normal and tangential unknowns solved together with the "
-                  "(1 - 2 nu) coupling; primal iteration on the half-space",
+                  "(1 - 2 nu) coupling, primal iteration on the half-space",
                   [](dealii::ParameterHandler &prm) { return std::make_unique<Coulomb>(prm); },
                   Coulomb::declare});
   }

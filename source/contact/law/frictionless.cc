@@ -37,7 +37,7 @@ namespace dualcontact
   void register_frictionless(ContactLawRegistry &registry)
   {
     registry.add({"frictionless",
-                  "no tangential traction (the paper's Sections 1-2); normal "
+                  "no tangential traction (the paper's Sections 1-2), normal "
                   "unknowns only",
                   [](dealii::ParameterHandler &) { return std::make_unique<Frictionless>(); },
                   {}});
