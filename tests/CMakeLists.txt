@@ -87,7 +87,8 @@ foreach(file ${case_files})
     list(APPEND files ${out}/${f})
   endforeach()
   foreach(placeholder "@PYTHON@|${PYTHON3}" "@TESTS@|${CMAKE_CURRENT_SOURCE_DIR}"
-                      "@CLI_OUT@|${CLI_OUT}/cli" "@SCENE_OUT@|${CLI_OUT}/scene" "@OUT@|${out}")
+                      "@CLI_OUT@|${CLI_OUT}/cli" "@SCENE_OUT@|${CLI_OUT}/scene" "@OUT@|${out}"
+                      "@DC@|${DC}" "@TOP@|${PROJECT_SOURCE_DIR}")
     string(REPLACE "|" ";" pair "${placeholder}")
     list(GET pair 0 from)
     list(GET pair 1 to)

@@ -223,9 +223,10 @@ namespace dualcontact
       }
     };
 
-    /** The exit status, with its message for the screen. */
-    int exit_status(const RunOutcome &outcome, const std::string &dir, dealii::ConditionalOStream &out)
+    /** The exit status, with its message on the error stream (rank 0). */
+    int exit_status(const RunOutcome &outcome, const std::string &dir, const bool root)
     {
+      dealii::ConditionalOStream out(std::cerr, root);
       const IterationResult &result = outcome.result;
       if (!outcome.failure.empty())
         {
@@ -294,6 +295,7 @@ namespace dualcontact
         << format_number(solve.outcome.step, 4) << "\n";
     for (const auto &line : lines)
       out << "  " << line << "\n";
-    return exit_status(solve.outcome, dir, out);
+    std::cout.flush();
+    return exit_status(solve.outcome, dir, root);
   }
 } // namespace dualcontact

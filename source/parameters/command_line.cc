@@ -1,6 +1,7 @@
 #include <dualcontact/parameters/command_line.h>
 #include <dualcontact/base/input_error.h>
 
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -132,9 +133,21 @@ namespace dualcontact
     SceneParameters::declare(prm);
 
     {
+      // A folder opens as a stream on Linux, and an empty file parses: both
+      // would run the built-in defaults as if they were the scene.
+      if (std::filesystem::is_directory(cl.scene_file))
+        throw InputError(cl.scene_file + ": is a directory, not a scene file");
       std::ifstream probe(cl.scene_file);
       if (!probe)
         throw InputError(cl.scene_file + ": cannot open the scene file for reading");
+      std::string line;
+      bool        sets_something = false;
+      while (!sets_something && std::getline(probe, line))
+        sets_something = line.find_first_not_of(" \t") != std::string::npos &&
+                         line[line.find_first_not_of(" \t")] != '#';
+      if (!sets_something)
+        throw InputError(cl.scene_file + ": the scene file is empty (it sets no entry; "
+                                         "an all-default scene still needs one 'set' line)");
     }
     try
       {
