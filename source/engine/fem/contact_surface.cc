@@ -70,7 +70,7 @@ namespace dualcontact
       return {std::move(normal_sum), std::move(area_sum)};
     }
 
-    /** The node whose first-component dof is local dof @p i of @p cell. */
+    /** The node whose first-component dof is local dof @p i, among a cell's @p dofs. */
     template <int dim>
     typename ContactSurface<dim>::Node node_at(const FESystem<dim> &fe, const unsigned int i,
                                                const std::vector<types::global_dof_index> &dofs)
