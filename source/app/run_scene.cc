@@ -151,12 +151,9 @@ namespace dualcontact
                         },
                         next_iteration);
         next_iteration += r.iterations + 1;
-        const Vector<double> &areas = engine.body().point_areas();
-        double                force = 0;
-        for (unsigned int k = 0; k < areas.size(); ++k)
-          force += engine.symmetry_factor() * form->state().traction(k, 0) *
-                   constraint.direction[k][2] * areas[k];
-        return DepthSolve{force, r};
+        return DepthSolve{total_normal_force(form->state().traction, constraint,
+                                             engine.body().point_areas(), engine.symmetry_factor()),
+                          r};
       }
 
       void solve_for_force()

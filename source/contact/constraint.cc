@@ -53,6 +53,15 @@ namespace dualcontact
     return {{c, t1, cross_product_3d(c, t1)}};
   }
 
+  double total_normal_force(const SurfaceField &traction, const ContactConstraint &constraint,
+                            const Vector<double> &areas, const double symmetry)
+  {
+    double force = 0;
+    for (unsigned int k = 0; k < traction.n_points(); ++k)
+      force += symmetry * traction(k, 0) * constraint.direction[k][2] * areas[k];
+    return force;
+  }
+
   std::vector<unsigned int> ContactConstraint::within(const double limit) const
   {
     std::vector<unsigned int> kept;

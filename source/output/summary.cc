@@ -11,14 +11,6 @@ namespace dualcontact
     entries.emplace_back(key, value);
   }
 
-  bool Summary::has(const std::string &key) const
-  {
-    for (const auto &entry : entries)
-      if (entry.first == key)
-        return true;
-    return false;
-  }
-
   const Summary::Value &Summary::get(const std::string &key) const
   {
     for (const auto &[k, v] : entries)

@@ -19,14 +19,13 @@ namespace dualcontact
         const ContactConstraint &constraint = context.constraint;
         const Vector<double>    &areas      = context.engine.body().point_areas();
         const double             symmetry   = context.engine.symmetry_factor();
-        double force = 0, max_pressure = 0, area = 0;
-        double penetration = -std::numeric_limits<double>::infinity();
+        const double force = total_normal_force(state.traction, constraint, areas, symmetry);
+        double       max_pressure = 0, area = 0;
+        double       penetration  = -std::numeric_limits<double>::infinity();
         for (unsigned int k = 0; k < state.traction.n_points(); ++k)
           {
             const double p = state.traction(k, 0);
-            // The x3 component of the resultant on the body.
-            force += symmetry * p * constraint.direction[k][2] * areas[k];
-            max_pressure = std::max(max_pressure, -p);
+            max_pressure   = std::max(max_pressure, -p);
             if (state.sets.in_contact(k))
               {
                 area += symmetry * areas[k];

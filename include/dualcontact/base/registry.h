@@ -59,8 +59,6 @@ namespace dualcontact
       return s;
     }
 
-    bool contains(const std::string &name) const { return find(name) != nullptr; }
-
     std::unique_ptr<Product> create(const std::string &name, Args... args) const
     {
       const Entry *e = find(name);

@@ -14,6 +14,7 @@
  */
 
 #include <dualcontact/contact/parameters.h>
+#include <dualcontact/contact/surface_field.h>
 #include <dualcontact/stamp/stamp.h>
 
 #include <deal.II/lac/vector.h>
@@ -43,6 +44,15 @@ namespace dualcontact
    * e1). SurfaceField components are taken in this frame.
    */
   std::array<Tensor<1, 3>, 3> contact_frame(const Tensor<1, 3> &c);
+
+  /**
+   * @brief The x3 component of the force the stamp exerts on the body, a
+   * positive magnitude: the pressures @p traction (component 0, <= 0) acting
+   * along the directions c over the points' @p areas, times @p symmetry for a
+   * part model.
+   */
+  double total_normal_force(const SurfaceField &traction, const ContactConstraint &constraint,
+                            const Vector<double> &areas, double symmetry);
 
   /**
    * @brief The constraint at the body's surface points @p points, with

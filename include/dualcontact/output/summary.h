@@ -18,7 +18,6 @@ namespace dualcontact
   public:
     using Value = std::variant<double, long, bool, std::string>;
     void         add(const std::string &key, const Value &value);
-    bool         has(const std::string &key) const;
     const Value &get(const std::string &key) const;
     double       number(const std::string &key) const { return std::get<double>(get(key)); }
     void         write_json(std::ostream &out) const;
