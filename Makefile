@@ -4,7 +4,7 @@
 BUILD ?= build
 JOBS  ?= 2
 
-.PHONY: all setup build run test benchmark benchmark-fem verify paper-example figures clean
+.PHONY: all setup build run test benchmark benchmark-fem benchmark-rolling verify paper-example figures clean
 
 all: run
 
@@ -26,6 +26,9 @@ benchmark: build
 
 benchmark-fem: build
 	/usr/bin/python3 tools/benchmark_fem.py $(BUILD)
+
+benchmark-rolling: build
+	/usr/bin/python3 tools/rolling_study.py $(BUILD)
 
 verify: build
 	/usr/bin/python3 tools/verify_fem.py $(BUILD)

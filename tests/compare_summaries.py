@@ -12,10 +12,13 @@ parser.add_argument("--tolerance", type=float, default=1e-9)
 parser.add_argument("--physics-only", action="store_true",
                     help="compare the contact answer only, not the iteration count "
                          "(primal against dual)")
+parser.add_argument("--keys", default="",
+                    help="comma-separated further keys to compare (friction, rolling)")
 args = parser.parse_args()
 KEYS = ["converged", "total_force", "max_pressure", "centre_pressure", "contact_area", "depth"]
 if not args.physics_only:
     KEYS.insert(1, "iterations")
+KEYS += [k for k in args.keys.split(",") if k]
 
 a, b = (json.load(open(f)) for f in (args.first, args.second))
 tolerance = args.tolerance

@@ -21,6 +21,9 @@ import sys
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 KEYS = ["total_force", "max_pressure", "centre_pressure", "contact_area"]
+# Compared too where a run has them (friction, rolling).
+OPTIONAL_KEYS = ["tangential_force_x", "tangential_force_y", "stick_area",
+                 "longitudinal_creepage"]
 
 # name: (scene, {entry: value})
 VARIANTS = {
@@ -32,6 +35,9 @@ VARIANTS = {
                                        {"Contact/Algorithm": "dual"}),
     "ball_block_primal": ("ball_block.prm", {"Contact/Algorithm": "primal"}),
     "ball_block_accelerated": ("ball_block.prm", {"Solver/Scheme": "accelerated"}),
+    "rolling_paper_march": ("rolling_paper.prm", {"Loading/Rolling/Method": "march",
+                                                  "Solver/Scheme": "accelerated"}),
+    "rolling_paper_free": ("rolling_paper.prm", {"Loading/Rolling/Mode": "free"}),
 }
 
 
@@ -55,8 +61,10 @@ def run_all(build, directory):
         print(f"exit {status}", flush=True)
 
 
-def relative(a, b):
-    return abs(a - b) / max(abs(a), abs(b), 1e-300)
+def relative(a, b, floor=1e-300):
+    """|a - b| against the larger of the two, or against floor where both are
+    round-off (a tangential force that is zero by symmetry)."""
+    return abs(a - b) / max(abs(a), abs(b), floor)
 
 
 def compare(first, second, tolerance):
@@ -68,14 +76,16 @@ def compare(first, second, tolerance):
             bad += 1
             continue
         a, b = (json.load(open(p)) for p in paths)
-        moved = [f"{k} {a[k]:.10g} -> {b[k]:.10g}" for k in KEYS
-                 if relative(a[k], b[k]) > tolerance]
+        keys = KEYS + [k for k in OPTIONAL_KEYS if k in a and k in b]
+        floor = 1e-9 * abs(a["total_force"])
+        moved = [f"{k} {a[k]:.10g} -> {b[k]:.10g}" for k in keys
+                 if relative(a[k], b[k], floor) > tolerance]
         notes = []
         if a["converged"] != b["converged"]:
             moved.append(f"converged {a['converged']} -> {b['converged']}")
         if a["iterations"] != b["iterations"]:
             notes.append(f"iterations {a['iterations']} -> {b['iterations']}")
-        worst = max(relative(a[k], b[k]) for k in KEYS)
+        worst = max(relative(a[k], b[k], floor) for k in keys)
         print(f"{name:36s} {'MOVED' if moved else 'same '} (largest change {worst:.1e})"
               + "".join("; " + m for m in moved + notes))
         bad += bool(moved)

@@ -40,4 +40,12 @@ namespace dualcontact
     last_seconds = now;
     last_line    = Clock::now();
   }
+
+  void ProgressReport::note(const std::string &text)
+  {
+    if (seconds_since(last_line) < interval)
+      return;
+    out << "  " << text << ", " << std::setprecision(3) << seconds_since(start) << " s" << std::endl;
+    last_line = Clock::now();
+  }
 } // namespace dualcontact

@@ -1,19 +1,12 @@
-#include <dualcontact/app/progress.h>
+#include <dualcontact/app/contact_solve.h>
 #include <dualcontact/app/run_scene.h>
 #include <dualcontact/engine/engine.h>
-#include <dualcontact/iteration/driver.h>
-#include <dualcontact/iteration/spectrum.h>
-#include <dualcontact/loading/force_control.h>
-#include <dualcontact/output/history.h>
 #include <dualcontact/postprocess/postprocessor.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/mpi.h>
 
-#include <algorithm>
 #include <filesystem>
-#include <iomanip>
-#include <sstream>
 
 namespace dualcontact
 {
@@ -52,173 +45,6 @@ namespace dualcontact
         throw InputError(problem);
       return dir;
     }
-
-    /** The contact solve of one scene: the form, the scheme, the loop, the load path. */
-    class ContactSolve
-    {
-    public:
-      ContactSolve(const SceneParameters &scene, ContactEngine &engine, const std::string &dir,
-                   const bool root, std::ostream &screen)
-        : scene(scene)
-        , engine(engine)
-        , directory(dir)
-        , root(root)
-        , constraint(engine.constraint_at(scene.loading.depth))
-        , form(make_formulation(scene.contact.algorithm, engine.body(), *scene.contact.law,
-                                constraint.gap))
-        , scheme(scheme_registry().create(scene.solver.scheme))
-        , progress(screen, scene.output.progress_interval)
-      {
-        outcome.depth = scene.loading.depth;
-        if (root)
-          history = std::make_unique<HistoryWriter>(dir + "/history.csv");
-        form->initial_iterate(scene.solver.initial_pressure, x);
-      }
-
-      /** Solve, catching a failed linear solve into the outcome. */
-      void run(dealii::TimerOutput &timer)
-      {
-        {
-          dealii::TimerOutput::Scope scope(timer, "contact solve");
-          try
-            {
-              outcome.step = scheme->uses_step() ? scene.solver.step_size : 0.;
-              // The step-size estimate solves too: inside, so a failed solve is reported.
-              if (scheme->uses_step() &&
-                  scene.solver.step_meaning == StepMeaning::fraction_of_stable_limit)
-                outcome.step *= stable_step_limit(*form) * scheme->stable_step_factor();
-              if (scene.loading.mode == LoadingMode::force)
-                solve_for_force();
-              else
-                outcome.result = solve_at_depth(outcome.depth, 1).iteration;
-              if (scene.loading.has_tangential_shift() && outcome.result.converged)
-                shift_tangentially();
-            }
-          catch (const LinearSolverFailure &e)
-            {
-              outcome.failure            = e.what();
-              outcome.result.converged   = false;
-              outcome.result.stop_reason = std::string("linear solver failed: ") + e.what();
-            }
-        }
-        outcome.iterations            = next_iteration > 0 ? next_iteration - 1 : 0;
-        outcome.contact_solve_seconds = section_seconds(timer, "contact solve");
-      }
-
-      /** The final state; zeros if a solve failed before the first one existed. */
-      SurfaceState final_state() const
-      {
-        SurfaceState state = form->state();
-        const auto   n     = engine.body().n_points();
-        if (state.traction.n_points() != n)
-          {
-            state.traction.reinit(n, form->n_components());
-            state.displacement.reinit(n, form->n_components());
-            state.sets = ContactSets(n);
-            state.sets.separated.add_range(0, n);
-          }
-        return state;
-      }
-
-      RunOutcome               outcome;
-      const ContactConstraint &final_constraint() const { return constraint; }
-
-    private:
-      const SceneParameters           &scene;
-      ContactEngine                   &engine;
-      const std::string                directory;
-      const bool                       root;
-      ContactConstraint                constraint;
-      std::unique_ptr<Formulation>     form;
-      std::unique_ptr<Scheme>          scheme;
-      std::unique_ptr<HistoryWriter>   history;
-      ProgressReport                   progress;
-      SurfaceField                     x;
-      unsigned int                     next_iteration = 0;
-
-      DepthSolve solve_at_depth(const double depth, const unsigned int step)
-      {
-        outcome.depth      = depth;
-        outcome.load_steps = step;
-        constraint         = engine.constraint_at(depth);
-        form->set_gap(constraint.gap);
-        form->project(x); // the dual iterate must stay admissible when the stamp moves
-        ConvergenceMonitor monitor(scene.solver.monitor, scheme->monotone());
-        const IterationResult r =
-          run_iteration(*form, *scheme, monitor, outcome.step, x,
-                        [this](const IterationRecord &rec, const SurfaceState &state) {
-                          observe(rec, state);
-                        },
-                        next_iteration);
-        next_iteration += r.iterations + 1;
-        return DepthSolve{total_normal_force(form->state().traction, constraint,
-                                             engine.body().point_areas(), engine.symmetry_factor()),
-                          r};
-      }
-
-      void solve_for_force()
-      {
-        const auto &loading = scene.loading;
-        const auto  control = find_depth_for_force(
-          loading.force, loading.force_tolerance, loading.max_load_steps, loading.depth,
-          [this](const double d, const unsigned int step) { return solve_at_depth(d, step); });
-        outcome.result = control.last;
-        if (outcome.result.converged && !control.converged)
-          {
-            outcome.result.converged   = false;
-            outcome.result.stop_reason = "load step cap: the force did not reach its target";
-          }
-      }
-
-      /**
-       * The static tangential problem: the stamp moves rigidly by the shift
-       * in equal steps at the depth reached; within a step a sticking point
-       * moves with it. The gap is not moved with the stamp (a small shift,
-       * as in Cattaneo-Mindlin).
-       */
-      void shift_tangentially()
-      {
-        const auto        &loading = scene.loading;
-        const unsigned int steps   = loading.tangential_steps;
-        Tensor<1, 3>       increment;
-        increment[0] = loading.tangential_shift[0] / steps;
-        increment[1] = loading.tangential_shift[1] / steps;
-        for (unsigned int s = 1; s <= steps && outcome.result.converged; ++s)
-          {
-            SurfaceField target = form->state().displacement;
-            for (unsigned int k = 0; k < target.n_points(); ++k)
-              {
-                const auto frame = contact_frame(constraint.direction[k]);
-                for (unsigned int j = 1; j < target.n_components(); ++j)
-                  target(k, j) += increment * frame[j];
-              }
-            form->set_tangential_target(target);
-            outcome.result = solve_at_depth(outcome.depth, outcome.load_steps + 1).iteration;
-          }
-      }
-
-      /** history.csv and the profiles of Output/Profile iterations, as the run goes. */
-      void observe(const IterationRecord &rec, const SurfaceState &state)
-      {
-        const auto &wanted = scene.output.profile_iterations;
-        const bool profile = std::find(wanted.begin(), wanted.end(), rec.iteration) != wanted.end();
-        // Profiles may need an operator application: every rank takes part.
-        Columns columns;
-        if (profile)
-          columns = engine.profile(state, constraint);
-        if (!root)
-          return;
-        progress.update(rec);
-        history->write(rec, outcome.load_steps, outcome.depth, 0. - engine.at_centre(state.pressure()));
-        if (profile)
-          {
-            std::ostringstream name;
-            name << directory << "/profile_iteration_" << std::setw(4) << std::setfill('0')
-                 << rec.iteration << ".csv";
-            write_csv(name.str(), columns);
-          }
-      }
-    };
 
     /** The exit status, with its message on the error stream (rank 0). */
     int exit_status(const RunOutcome &outcome, const std::string &dir, const bool root)
@@ -268,7 +94,7 @@ namespace dualcontact
         << " iteration, " << condition_choices.name(scene.contact.condition)
         << " condition, stamp " << scene.stamp.shape << ", depth "
         << format_number(scene.loading.depth) << std::endl;
-    ContactSolve solve(scene, *engine, dir, root, std::cout);
+    ContactSolve solve(scene, *engine, *stamp, dir, root, std::cout);
     solve.run(timer);
     solve.outcome.started = started;
 

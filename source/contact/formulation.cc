@@ -39,6 +39,8 @@ namespace dualcontact
       {
         current.traction = p;
         surface.compliance(p, current.displacement);
+        if (target_rule)
+          tangential_target = target_rule(current);
         r = current.displacement;
         std::vector<bool> in_contact(n_points());
         for (unsigned int k = 0; k < n_points(); ++k)

@@ -10,6 +10,7 @@ namespace dualcontact
     public:
       double stable_step_factor() const override { return 1.; }
       bool   monotone() const override { return true; }
+      bool   handles_unsymmetric() const override { return true; }
       void   start(const SurfaceField &) override {}
       void   advance(Formulation &form, const double rho, const SurfaceField &r,
                      SurfaceField &x) override

@@ -1,5 +1,6 @@
 #include <dualcontact/iteration/monitor.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace dualcontact
@@ -15,8 +16,8 @@ namespace dualcontact
     previous_traction.reinit(0);
     previous          = measure(N, state);
     previous_traction = state.traction.values();
-    first_change = lowest_change = 0;
-    without_progress             = 0;
+    first_change = lowest_level = block_log_sum = 0;
+    without_progress                            = 0;
     return previous;
   }
 
@@ -63,7 +64,8 @@ namespace dualcontact
       return "the pressure is not a finite number";
     if (n == 1)
       {
-        first_change = lowest_change = rec.max_change;
+        first_change  = rec.max_change;
+        block_log_sum = std::log(std::max(rec.max_change, 1e-300));
         return {};
       }
     if (settings.divergence_factor > 0 && first_change > 0 &&
@@ -73,20 +75,39 @@ namespace dualcontact
     // Too large a step need not blow up: the projection can trap the iterate
     // in a cycle (p = 0 <-> p large) whose change never falls. A monotone
     // scheme's change falls below its first value at once when it converges.
-    // One with momentum grows and falls in cycles that lengthen as the step
-    // shrinks, so it must only keep setting new lows: its lowest change may
-    // not lie in the first half of the run (nor 4 windows back).
-    const bool progress = monotone ? !(rec.max_change >= first_change && first_change > 0) :
-                                     rec.max_change < lowest_change;
-    lowest_change    = std::min(lowest_change, rec.max_change);
-    without_progress = progress ? 0 : without_progress + 1;
-    const unsigned int window =
-      monotone ? settings.oscillation_window : std::max(4 * settings.oscillation_window, n / 2);
-    if (settings.oscillation_window > 0 && without_progress >= window)
-      return monotone ? "the pressure change stayed at or above its first value for " +
-                          std::to_string(window) + " iterations" :
-                        "the pressure change set no new low in the last " + std::to_string(window) +
-                          " of " + std::to_string(n) + " iterations";
+    const unsigned int W = settings.oscillation_window;
+    if (W == 0)
+      return {};
+    if (monotone)
+      {
+        const bool progress = !(rec.max_change >= first_change && first_change > 0);
+        without_progress    = progress ? 0 : without_progress + 1;
+        if (without_progress >= W)
+          return "the pressure change stayed at or above its first value for " +
+                 std::to_string(W) + " iterations";
+        return {};
+      }
+    // One with momentum or secants (or any scheme on an unsymmetric operator)
+    // rises and falls, in spikes and in cycles that lengthen as the step
+    // shrinks: judge the mean of log(change) over each block of W iterations
+    // (a geometric mean, which neither a spike up nor one down decides),
+    // which must keep setting new lows; the lowest may not lie in the first
+    // half of the blocks (nor 4 blocks back).
+    block_log_sum += std::log(std::max(rec.max_change, 1e-300));
+    if ((n - 1) % W != 0)
+      return {};
+    const unsigned int blocks = (n - 1) / W;
+    const double       level  = block_log_sum / (blocks == 1 ? W + 1 : W);
+    block_log_sum             = 0;
+    if (blocks == 1 || level < lowest_level)
+      lowest_level = level, without_progress = 0;
+    else
+      ++without_progress;
+    const unsigned int window = std::max(4u, blocks / 2);
+    if (without_progress >= window)
+      return "the mean log change of a block of " + std::to_string(W) +
+             " iterations set no new low in the last " + std::to_string(window) + " of " +
+             std::to_string(blocks) + " blocks";
     return {};
   }
 

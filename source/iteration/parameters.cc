@@ -59,11 +59,12 @@ namespace dualcontact
                       "projection in a cycle whose change never falls. A "
                       "monotone scheme (first order) is declared divergent when "
                       "its change stays at or above its first value for this "
-                      "many iterations; a scheme with momentum, whose change "
-                      "grows and falls in cycles while it converges, when its "
-                      "change has set no new low for four times as many "
-                      "iterations and for the latter half of the run. 0 turns "
-                      "the check off.");
+                      "many iterations; a scheme with momentum or secants (or "
+                      "any scheme on steady rolling solved directly), whose "
+                      "change rises and falls while it converges, when the "
+                      "geometric mean change of each block of this many "
+                      "iterations has set no new low for four blocks and for "
+                      "the latter half of the run. 0 turns the check off.");
     prm.leave_subsection();
   }
 

@@ -5,7 +5,8 @@
 #define DUALCONTACT_SCHEMES(X, arg) \
   X(first_order, arg)               \
   X(accelerated, arg)               \
-  X(conjugate_gradient, arg)
+  X(conjugate_gradient, arg)        \
+  X(anderson, arg)
 
 namespace dualcontact
 {

@@ -37,6 +37,7 @@ namespace dualcontact
                       "friction the answer depends on the path: within each step a "
                       "sticking point moves with the stamp, a slipping one carries "
                       "the friction bound.");
+    RollingParameters::declare(prm);
     prm.leave_subsection();
   }
 
@@ -51,6 +52,7 @@ namespace dualcontact
     tangential_shift[0] = prm.get_double("Tangential shift x1");
     tangential_shift[1] = prm.get_double("Tangential shift x2");
     tangential_steps    = prm.get_integer("Tangential steps");
+    rolling.parse(prm, locate);
     prm.leave_subsection();
     require(mode != LoadingMode::force || force > 0, locate, "Loading/Force",
             "must be > 0 when Mode = force");

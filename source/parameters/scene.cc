@@ -39,6 +39,20 @@ namespace dualcontact
             loading.tangential_shift[0] != 0 ? "Loading/Tangential shift x1" :
                                                "Loading/Tangential shift x2",
             "a tangential shift needs a contact law with friction (Contact/Law = coulomb)");
+    const RollingParameters &rolling = loading.rolling;
+    require(friction || !rolling.rolls(), locate, "Loading/Rolling/Mode",
+            "rolling needs a contact law with friction (Contact/Law = coulomb)");
+    require(!rolling.rolls() || !loading.has_tangential_shift(), locate, "Loading/Rolling/Mode",
+            "rolling and a tangential shift cannot be combined in one run");
+    require(!rolling.rolls() || rolling.method != RollingMethod::direct ||
+              scheme_registry().create(solver.scheme)->handles_unsymmetric(),
+            locate, "Solver/Scheme",
+            "the scheme '" + solver.scheme +
+              "' needs a symmetric operator; steady rolling solved directly is not "
+              "(use 'first order', or Loading/Rolling/Method = march)");
+    require(rolling.mode != RollingMode::kinematic || make_stamp(stamp)->hertz_radius() > 0,
+            locate, "Loading/Rolling/Mode",
+            "kinematic rolling turns a ball: it needs Stamp/Shape = sphere or paraboloid");
 
     if (body.engine == Engine::finite_element)
       // Q1/Q2 displacement elements lock as nu -> 0.5 (doc/theory.md).

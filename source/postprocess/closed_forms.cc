@@ -1,5 +1,6 @@
 #include <dualcontact/postprocess/closed_forms.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace dualcontact
@@ -45,6 +46,15 @@ namespace dualcontact
     double flat_punch_force(const double a, const double depth, const double E)
     {
       return depth > 0 ? 2 * a * E * depth : 0.;
+    }
+
+    KalkerCoefficients kalker_circular(const double nu)
+    {
+      const double table_nu[3] = {0, 0.25, 0.5}, c11[3] = {3.40, 4.12, 5.20},
+                   c22[3] = {3.40, 3.67, 3.98};
+      const unsigned int i = nu < 0.25 ? 0 : 1;
+      const double       t = (std::clamp(nu, 0., 0.5) - table_nu[i]) / 0.25;
+      return {c11[i] + t * (c11[i + 1] - c11[i]), c22[i] + t * (c22[i + 1] - c22[i])};
     }
   } // namespace ClosedForms
 } // namespace dualcontact

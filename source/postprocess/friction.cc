@@ -25,13 +25,10 @@ namespace dualcontact
         const SurfaceState   &state    = context.state;
         const Vector<double> &areas    = context.engine.body().point_areas();
         const double          symmetry = context.engine.symmetry_factor();
-        Tensor<1, 3>          force;
-        double                stick = 0, slip = 0;
+        const Tensor<1, 3> force = tangential_force(state.traction, context.constraint, areas, symmetry);
+        double             stick = 0, slip = 0;
         for (unsigned int k = 0; k < state.traction.n_points(); ++k)
           {
-            const auto frame = contact_frame(context.constraint.direction[k]);
-            for (unsigned int j = 1; j < 3; ++j)
-              force += symmetry * areas[k] * state.traction(k, j) * frame[j];
             stick += state.sets.stick.is_element(k) ? symmetry * areas[k] : 0.;
             slip += state.sets.slip.is_element(k) ? symmetry * areas[k] : 0.;
           }

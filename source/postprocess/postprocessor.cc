@@ -9,6 +9,7 @@
   X(contact_measures)                 \
   X(closed_form_comparison)           \
   X(friction)                         \
+  X(rolling)                          \
   X(tolerance_check)                  \
   X(profiles)                         \
   X(fields)                           \

@@ -6,7 +6,8 @@ namespace dualcontact
 {
   namespace
   {
-    /** profile_final.csv: the fields along the diameter, with Hertz's beside them. */
+    /** profile_final.csv: the fields along the diameter, with Hertz's beside them;
+        profile_across.csv across it, with friction. */
     class Profiles : public Postprocessor
     {
     public:
@@ -29,6 +30,13 @@ namespace dualcontact
           }
         if (context.root)
           write_csv(context.directory + "/profile_final.csv", columns);
+        // With friction, across the rolling direction too (the paper's Fig. 5).
+        if (context.state.traction.n_components() > 1)
+          {
+            const Columns across = context.engine.cross_profile(context.state, context.constraint);
+            if (context.root && !across.empty())
+              write_csv(context.directory + "/profile_across.csv", across);
+          }
         return {};
       }
     };

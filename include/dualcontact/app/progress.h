@@ -11,6 +11,7 @@
 
 #include <chrono>
 #include <ostream>
+#include <string>
 
 namespace dualcontact
 {
@@ -22,6 +23,9 @@ namespace dualcontact
 
     /** @brief Called with every record; prints when the interval has passed. */
     void update(const IterationRecord &record);
+
+    /** @brief A line of an outer loop (load or rolling steps), on the same clock. */
+    void note(const std::string &text);
 
   private:
     using Clock = std::chrono::steady_clock;

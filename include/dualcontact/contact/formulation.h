@@ -16,6 +16,7 @@
 #include <dualcontact/contact/parameters.h>
 #include <dualcontact/engine/surface_operator.h>
 
+#include <functional>
 #include <memory>
 
 namespace dualcontact
@@ -56,6 +57,17 @@ namespace dualcontact
      */
     void set_tangential_target(const SurfaceField &target) { tangential_target = target; }
 
+    /**
+     * @brief Or a rule that makes the target from the state of each iterate
+     * (steady rolling solved directly, the paper's (4.4) with the current
+     * displacement); an empty rule goes back to the fixed target.
+     */
+    using TargetRule = std::function<SurfaceField(const SurfaceState &)>;
+    void set_target_rule(TargetRule rule) { target_rule = std::move(rule); }
+
+    /** @brief False when a target rule makes the residual's linear part unsymmetric. */
+    bool symmetric() const { return !target_rule; }
+
     const SurfaceState &state() const { return current; }
     /** @brief The points' areas: the surface operators are self-adjoint in sum_k A_k a_k b_k. */
     const Vector<double> &point_areas() const { return surface.point_areas(); }
@@ -67,6 +79,7 @@ namespace dualcontact
     const ContactLaw &law;
     Vector<double>    gap;
     SurfaceField      tangential_target;
+    TargetRule        target_rule;
     SurfaceState      current;
 
     /** @brief What the normal component of x may not exceed. */

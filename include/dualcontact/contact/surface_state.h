@@ -43,6 +43,9 @@ namespace dualcontact
     SurfaceField traction; ///< component 0: the pressure, the paper's sign (<= 0 compressive) [S]
     SurfaceField displacement; ///< component 0: w = c . u, the constraint displacement [L]
     ContactSets  sets;
+    /** Rolling only (empty otherwise): the slip per unit rolling distance,
+        v_T' / |v_c|, components 1, 2 in the contact frame [-]. */
+    SurfaceField rolling_slip;
 
     /** @brief The normal traction p (<= 0 in contact). */
     Vector<double> pressure() const { return traction.component(0); }

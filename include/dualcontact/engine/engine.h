@@ -12,6 +12,7 @@
 #include <dualcontact/contact/constraint.h>
 #include <dualcontact/contact/surface_state.h>
 #include <dualcontact/engine/surface_operator.h>
+#include <dualcontact/loading/rolling.h>
 #include <dualcontact/output/files.h>
 #include <dualcontact/output/summary.h>
 #include <dualcontact/parameters/scene.h>
@@ -21,6 +22,7 @@
 #include <mpi.h>
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace dualcontact
@@ -57,6 +59,22 @@ namespace dualcontact
 
     /** @brief Columns along the diameter x2 = 0, x1 increasing. */
     virtual Columns profile(const SurfaceState &state, const ContactConstraint &constraint) = 0;
+
+    /**
+     * @brief Columns along x2 at x1 = 0, x2 increasing (the paper's Fig. 5
+     * line x1 = 0.5); empty where the engine has none.
+     */
+    virtual Columns cross_profile(const SurfaceState &, const ContactConstraint &) { return {}; }
+
+    /**
+     * @brief The points' positions and upstream neighbours for rolling along
+     * -x1 (loading/rolling.h); only engines that roll provide it (the scene
+     * checks refuse rolling elsewhere).
+     */
+    virtual RollingPath rolling_path() const
+    {
+      throw std::logic_error("the " + name() + " engine does not roll");
+    }
 
     /** @brief Field files for ParaView (rank 0 or all ranks, as the engine needs). */
     virtual void write_fields(const std::string &directory, const SurfaceState &state,

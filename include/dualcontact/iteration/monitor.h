@@ -63,7 +63,7 @@ namespace dualcontact
     const bool            monotone;
     Vector<double>        previous_traction;
     IterationRecord       previous{};
-    double                first_change = 0, lowest_change = 0;
+    double                first_change = 0, lowest_level = 0, block_log_sum = 0;
     unsigned int          without_progress = 0;
 
     double                     rule_measure(const IterationRecord &record) const;

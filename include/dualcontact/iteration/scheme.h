@@ -40,6 +40,13 @@ namespace dualcontact
     /** @brief Whether it can step a law with tangential components (friction). */
     virtual bool handles_friction() const { return true; }
 
+    /**
+     * @brief Whether it converges when the residual's linear part is not
+     * symmetric (steady rolling solved directly: the difference along x1);
+     * momentum and conjugate directions need a symmetric one.
+     */
+    virtual bool handles_unsymmetric() const { return false; }
+
     /** @brief Begin a run at @p x (forgets any momentum). */
     virtual void start(const SurfaceField &x) = 0;
 

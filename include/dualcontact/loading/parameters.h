@@ -3,11 +3,13 @@
 /**
  * @file
  * @brief The Loading subsection: the stamp driven by its approach delta, or
- * by the total normal force (an outer loop on delta, loading/force_control.h).
+ * by the total normal force (an outer loop on delta, loading/force_control.h),
+ * then moved sideways (the static tangential problem) or rolled (loading/rolling.h).
  */
 
 #include <dualcontact/base/choice.h>
 #include <dualcontact/base/input_error.h>
+#include <dualcontact/loading/rolling.h>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -30,6 +32,7 @@ namespace dualcontact
     unsigned int max_load_steps; ///< outer iterations on delta
     double       tangential_shift[2]; ///< rigid tangential motion of the stamp after the normal load [L]
     unsigned int tangential_steps; ///< equal increments it is applied in
+    RollingParameters rolling; ///< steady rolling after the normal load (subsection Rolling)
 
     bool has_tangential_shift() const { return tangential_shift[0] != 0 || tangential_shift[1] != 0; }
 

@@ -34,5 +34,18 @@ namespace dualcontact
 
     /** @brief Flat punch: F = 2 a E* delta. */
     double flat_punch_force(double radius, double depth, double contact_modulus);
+
+    /**
+     * @brief Kalker's creep coefficients C11 and C22 of a circular contact
+     * (a/b = 1), from his table at nu = 0, 0.25, 0.5 (3.40, 4.12, 5.20 and
+     * 3.40, 3.67, 3.98), linear between the tabled nu. Linear theory: F_x =
+     * -G_c c^2 C11 xi, F_y = -G_c c^2 C22 eta; G_c = 2 G for a rigid stamp.
+     * Exact for K = 0 only, which for a rigid stamp means nu = 0.5.
+     */
+    struct KalkerCoefficients
+    {
+      double c11, c22;
+    };
+    KalkerCoefficients kalker_circular(double poisson_ratio);
   } // namespace ClosedForms
 } // namespace dualcontact

@@ -31,6 +31,9 @@ namespace dualcontact
     double          step       = 0; ///< rho as used
     std::string     failure; ///< a linear solver's message, empty if none failed
     double          contact_solve_seconds = 0;
+    unsigned int    rolling_steps = 0; ///< rolling steps (cells) marched, over all creepages
+    unsigned int    creepage_updates = 0; ///< free rolling: steady states solved for
+    double          longitudinal_creepage = 0; ///< xi used (found, for free rolling)
     std::chrono::steady_clock::time_point started; ///< when the run began
   };
 

@@ -53,30 +53,22 @@ namespace dualcontact
 
       Columns profile(const SurfaceState &state, const ContactConstraint &c) override
       {
-        const auto           u = op->displacement(state.traction);
-        const Vector<double> p = state.pressure();
-        std::vector<double>  x, pressure, ux, uy, uz, gap;
-        for (unsigned int i = 0; i < grid.cells_per_side(); ++i)
-          {
-            const double xi = grid.centre(grid.index(i, 0))[0];
-            x.push_back(xi);
-            pressure.push_back(0. - grid.sample(p, xi, 0.));
-            ux.push_back(grid.sample(u[0], xi, 0.));
-            uy.push_back(grid.sample(u[1], xi, 0.));
-            uz.push_back(grid.sample(u[2], xi, 0.));
-            gap.push_back(grid.sample(c.gap, xi, 0.));
-          }
-        Columns columns{{"x", x}, {"pressure", pressure}, {"u_x", ux}, {"u_y", uy}, {"u_z", uz}, {"gap", gap}};
-        if (state.traction.n_components() == 3)
-          for (unsigned int j = 1; j < 3; ++j)
-            {
-              const Vector<double> q = state.traction.component(j);
-              std::vector<double>  column;
-              for (const double xi : x)
-                column.push_back(grid.sample(q, xi, 0.));
-              columns.emplace_back("traction_t" + std::to_string(j), column);
-            }
-        return columns;
+        return line_profile(state, c, false);
+      }
+
+      Columns cross_profile(const SurfaceState &state, const ContactConstraint &c) override
+      {
+        return line_profile(state, c, true);
+      }
+
+      RollingPath rolling_path() const override
+      {
+        RollingPath path{grid.cell_size(), points, {}};
+        const unsigned int m = grid.cells_per_side();
+        for (unsigned int j = 0; j < m; ++j)
+          for (unsigned int i = 0; i < m; ++i)
+            path.upstream.push_back(grid.index(i > 0 ? i - 1 : 0, j));
+        return path;
       }
 
       void write_fields(const std::string &dir, const SurfaceState &state,
@@ -102,6 +94,13 @@ namespace dualcontact
             fields.insert(fields.end(), {{"traction_t1", &friction[0]},
                                          {"traction_t2", &friction[1]},
                                          {"status", &friction[2]}});
+          }
+        // Rolling: the slip per unit rolling distance, v_T' / |v_c|.
+        std::vector<Vector<double>> slip;
+        if (state.rolling_slip.n_points() == grid.n_cells())
+          {
+            slip = {state.rolling_slip.component(1), state.rolling_slip.component(2)};
+            fields.insert(fields.end(), {{"slip_t1", &slip[0]}, {"slip_t2", &slip[1]}});
           }
         write_surface_vtu(dir + "/surface.vtu", grid, fields);
       }
@@ -132,6 +131,38 @@ namespace dualcontact
       const bool                         use_fft;
       std::vector<Point<2>>              points;
       std::unique_ptr<HalfSpaceOperator> op;
+
+      /**
+       * The fields sampled along the diameter x2 = 0 (or, @p across, along
+       * x1 = 0), the coordinate increasing; the friction and rolling
+       * columns where the state has them.
+       */
+      Columns line_profile(const SurfaceState &state, const ContactConstraint &c, const bool across)
+      {
+        const auto u      = op->displacement(state.traction);
+        auto       sample = [&](const Vector<double> &v, const double s) {
+          return across ? grid.sample(v, 0., s) : grid.sample(v, s, 0.);
+        };
+        std::vector<double> s;
+        for (unsigned int i = 0; i < grid.cells_per_side(); ++i)
+          s.push_back(grid.centre(grid.index(i, 0))[0]);
+        std::vector<std::pair<std::string, Vector<double>>> fields{
+          {"pressure", state.pressure()}, {"u_x", u[0]}, {"u_y", u[1]}, {"u_z", u[2]}, {"gap", c.gap}};
+        fields[0].second *= -1.;
+        for (unsigned int j = 1; j < state.traction.n_components(); ++j)
+          fields.emplace_back("traction_t" + std::to_string(j), state.traction.component(j));
+        for (unsigned int j = 1; j < state.rolling_slip.n_components(); ++j)
+          fields.emplace_back("slip_t" + std::to_string(j), state.rolling_slip.component(j));
+        Columns columns{{across ? "y" : "x", s}};
+        for (const auto &[name, values] : fields)
+          {
+            std::vector<double> column;
+            for (const double si : s)
+              column.push_back(sample(values, si));
+            columns.emplace_back(name, column);
+          }
+        return columns;
+      }
 
       ContactConstraint constraint_for(const double depth) const
       {

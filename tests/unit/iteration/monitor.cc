@@ -3,7 +3,7 @@
 // a small stable accelerated step whose change grows while its momentum
 // builds is not (it was reported as diverged before the checks knew which
 // schemes are monotone), too large an accelerated step is, and each check
-// can be switched off.
+// can be switched off; the same for the Anderson scheme.
 
 #include "../check.h"
 #include "../halfspace_problem.h"
@@ -56,6 +56,19 @@ int main()
     CHECK(r.result.diverged);
     CHECK(r.result.iterations < 500);
   }
+
+  // Anderson's secants: converges at its default step, caught at three
+  // times the limit by the block rule.
+  for (const double fraction : {0.9, 3.0})
+    {
+      HalfSpaceProblem s(16, "sphere", Condition::normal_gap);
+      auto             primal = s.form(Algorithm::primal);
+      const auto       r      = test::solve(*primal, test::tight_settings(), "anderson", fraction);
+      std::cout << "anderson, " << fraction << " x limit: " << r.result.stop_reason << " after "
+                << r.result.iterations << std::endl;
+      CHECK(fraction < 1 ? r.result.converged : r.result.diverged);
+      CHECK(r.result.iterations < 500);
+    }
 
   // Switched off, the oscillation check lets the cycle run to the cap; the
   // growth check alone does not see a bounded cycle.

@@ -1,0 +1,92 @@
+#include <dualcontact/postprocess/postprocessor.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace dualcontact
+{
+  namespace
+  {
+    /**
+     * Rolling: the creepages, the creep forces as fractions of f P, the
+     * steps it took, and beside them Kalker's linear theory for the contact
+     * area found; surface_points.csv with every point's status, traction
+     * and slip, for the stick/slip map (tools/plot_rolling.py).
+     */
+    class Rolling : public Postprocessor
+    {
+    public:
+      std::vector<std::string> execute(const RunContext &context, Summary &summary) override
+      {
+        const RollingParameters &rolling = context.scene.loading.rolling;
+        if (!rolling.rolls())
+          return {};
+        const RunOutcome   &outcome = context.outcome;
+        const double        f       = context.scene.contact.law->friction_coefficient();
+        const double        P       = summary.number("total_force");
+        const double        Fx      = summary.number("tangential_force_x");
+        const double        Fy      = summary.number("tangential_force_y");
+        const double        area    = summary.number("stick_area") + summary.number("slip_area");
+        const double        G       = context.scene.material.shear_modulus;
+        const double        nu      = context.scene.material.poisson_ratio;
+        const auto          kalker  = ClosedForms::kalker_circular(nu);
+        const double        xi      = outcome.longitudinal_creepage;
+        const double        scale   = 2 * G * area / M_PI; // G_c c^2
+        summary.add("rolling_mode", rolling_mode_choices.name(rolling.mode));
+        summary.add("longitudinal_creepage", xi);
+        summary.add("lateral_creepage", rolling.lateral_creepage);
+        summary.add("spin_creepage", rolling.spin_creepage);
+        summary.add("rolling_steps", long(outcome.rolling_steps));
+        summary.add("creepage_updates", long(outcome.creepage_updates));
+        summary.add("creep_force_ratio_x", f * P > 0 ? Fx / (f * P) : 0.);
+        summary.add("creep_force_ratio_y", f * P > 0 ? Fy / (f * P) : 0.);
+        summary.add("kalker_linear_force_x", -scale * kalker.c11 * xi);
+        summary.add("kalker_linear_force_y", -scale * kalker.c22 * rolling.lateral_creepage);
+        summary.add("kalker_c11", kalker.c11);
+        summary.add("kalker_c22", kalker.c22);
+        write_points(context);
+        std::ostringstream line, kalker_line;
+        line << "rolling        " << std::setw(12) << rolling_mode_choices.name(rolling.mode)
+             << "   creepage " << format_number(xi) << ", " << outcome.rolling_steps
+             << " rolling steps, F_x/(f P) = " << format_number(f * P > 0 ? Fx / (f * P) : 0., 4);
+        kalker_line << "Kalker linear  F_x " << format_number(-scale * kalker.c11 * xi)
+                    << " (small creepage, nu = 0.5 exact)";
+        return {line.str(), kalker_line.str()};
+      }
+
+    private:
+      static void write_points(const RunContext &context)
+      {
+        const RollingPath   path  = context.engine.rolling_path();
+        const SurfaceState &state = context.state;
+        if (!context.root || state.rolling_slip.n_points() != path.position.size())
+          return;
+        std::vector<std::vector<double>> columns(8);
+        for (unsigned int k = 0; k < path.position.size(); ++k)
+          {
+            const double status = state.sets.stick.is_element(k) ? 1. :
+                                  state.sets.slip.is_element(k)  ? 2. :
+                                                                   0.;
+            const double row[8] = {path.position[k][0],     path.position[k][1],
+                                   status,                  0. - state.traction(k, 0),
+                                   state.traction(k, 1),    state.traction(k, 2),
+                                   state.rolling_slip(k, 1), state.rolling_slip(k, 2)};
+            for (unsigned int c = 0; c < 8; ++c)
+              columns[c].push_back(row[c]);
+          }
+        const char *names[8] = {"x", "y", "status", "pressure", "traction_t1", "traction_t2",
+                                "slip_t1", "slip_t2"};
+        Columns out;
+        for (unsigned int c = 0; c < 8; ++c)
+          out.emplace_back(names[c], columns[c]);
+        write_csv(context.directory + "/surface_points.csv", out);
+      }
+    };
+  } // namespace
+
+  std::unique_ptr<Postprocessor> make_rolling()
+  {
+    return std::make_unique<Rolling>();
+  }
+} // namespace dualcontact
