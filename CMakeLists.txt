@@ -3,7 +3,7 @@ cmake_minimum_required(VERSION 3.13)
 find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
 deal_ii_initialize_cached_variables()
 
-project(dualcontact LANGUAGES CXX)
+project(dualcontact VERSION 0.5.0 LANGUAGES CXX)
 
 # The solver relies on these deal.II features; fail at configure time, not at
 # link time or, worse, at run time.
@@ -23,6 +23,22 @@ endif()
 # (doc/architecture.md). A new plugin is a new file here and one line in
 # its folder's register list.
 file(GLOB_RECURSE DUALCONTACT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/source/*.cc)
+
+# The version and the git revision at configure time, for --version and
+# summary.json ("unknown" outside a git checkout).
+set(DUALCONTACT_GIT_REVISION "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE _revision OUTPUT_STRIP_TRAILING_WHITESPACE
+                  RESULT_VARIABLE _git_status ERROR_QUIET)
+  if(_git_status EQUAL 0)
+    set(DUALCONTACT_GIT_REVISION "${_revision}")
+  endif()
+endif()
+set_source_files_properties(${PROJECT_SOURCE_DIR}/source/base/version.cc PROPERTIES
+  COMPILE_DEFINITIONS "DUALCONTACT_VERSION=\"${PROJECT_VERSION}\";DUALCONTACT_GIT_REVISION=\"${DUALCONTACT_GIT_REVISION}\"")
 
 add_library(dualcontact_lib ${DUALCONTACT_SOURCES})
 target_include_directories(dualcontact_lib PUBLIC include ${FFTW3_INCLUDE_DIR})

@@ -7,6 +7,8 @@
 #include <dualcontact/parameters/command_line.h>
 #include <dualcontact/base/input_error.h>
 #include <dualcontact/app/run_scene.h>
+#include <dualcontact/base/version.h>
+#include <dualcontact/output/files.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -18,6 +20,7 @@ int main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const MPI_Comm comm = MPI_COMM_WORLD;
   const bool     root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+  remove_temporaries_on_signals();
 
   // Every rank reads the same input and so fails in the same way: each one
   // returns the same status, and only rank 0 speaks.
@@ -28,6 +31,12 @@ int main(int argc, char **argv)
         {
           if (root)
             std::cout << usage();
+          return ExitCode::converged;
+        }
+      if (cl.version)
+        {
+          if (root)
+            std::cout << version_line() << "\n";
           return ExitCode::converged;
         }
       ParameterHandler prm;

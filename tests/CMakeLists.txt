@@ -47,7 +47,9 @@ function(add_run name status)
     endif()
   endforeach()
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${args} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPI_ENV}")
+  # A check that cannot run on this machine (no tmpfs mount) says SKIPPED.
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPI_ENV}"
+                       SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endfunction()
 
 # The value of header line "# KEY: value" of a case file, or "".

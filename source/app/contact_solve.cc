@@ -57,6 +57,12 @@ namespace dualcontact
           outcome.result.stop_reason = std::string("linear solver failed: ") + e.what();
         }
     }
+    if (history && history->failed())
+      {
+        outcome.files_complete = false;
+        outcome.warnings.push_back("history.csv could not be written whole (disk full?): it ends "
+                                   "early, the run went on");
+      }
     outcome.iterations            = next_iteration > 0 ? next_iteration - 1 : 0;
     outcome.contact_solve_seconds = section_seconds(timer, "contact solve");
   }
@@ -235,7 +241,15 @@ namespace dualcontact
         std::ostringstream name;
         name << directory << "/profile_iteration_" << std::setw(4) << std::setfill('0')
              << rec.iteration << ".csv";
-        write_csv(name.str(), columns);
+        try
+          {
+            write_csv(name.str(), columns);
+          }
+        catch (const OutputError &e)
+          {
+            outcome.files_complete = false;
+            outcome.warnings.push_back(e.what());
+          }
       }
   }
 } // namespace dualcontact

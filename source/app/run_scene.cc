@@ -1,12 +1,16 @@
 #include <dualcontact/app/contact_solve.h>
 #include <dualcontact/app/run_scene.h>
+#include <dualcontact/app/screen_log.h>
+#include <dualcontact/base/version.h>
 #include <dualcontact/engine/engine.h>
 #include <dualcontact/postprocess/postprocessor.h>
 
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/mpi.h>
 
+#include <cmath>
 #include <filesystem>
+#include <optional>
 
 namespace dualcontact
 {
@@ -46,8 +50,73 @@ namespace dualcontact
       return dir;
     }
 
+    /**
+     * A stamp surface that is not a number somewhere on the contact surface
+     * (an expression undefined there) would pass as "out of reach" and give
+     * a wrong answer in silence: refuse it. Every rank holds every point.
+     */
+    void check_stamp_surface(const ContactConstraint &c, const Stamp &stamp,
+                             const EntryLocator &locate)
+    {
+      unsigned int bad = 0;
+      for (unsigned int k = 0; k < c.gap.size(); ++k)
+        bad += !std::isfinite(c.gap[k]) || !std::isfinite(c.direction[k].norm());
+      if (bad > 0)
+        throw entry_error(locate, stamp.defining_entry(),
+                          "the stamp's surface is not a finite number at " + std::to_string(bad) +
+                            " of the " + std::to_string(c.gap.size()) +
+                            " contact points; it must be defined over the whole contact surface");
+    }
+
+    /**
+     * summary.json and the result files: the run's record, then every
+     * postprocessor. A result file that cannot be written (a full disk) is
+     * a warning: the summary, written last, still records the answer and
+     * what is missing. Returns the lines for the screen.
+     */
+    std::vector<std::string> write_results(const RunContext &context, const CommandLine &cl,
+                                           bool &output_complete)
+    {
+      Summary          summary;
+      const BuildInfo &build = build_info();
+      for (const auto &[key, value] :
+           {std::pair<const char *, std::string>{"version", build.version},
+            {"git_revision", build.git_revision},
+            {"dealii_version", build.dealii_version},
+            {"trilinos_version", build.trilinos_version},
+            {"command_line", cl.invocation},
+            {"scene_file", std::filesystem::absolute(cl.scene_file).string()}})
+        summary.add(key, value);
+      std::vector<std::string> lines;
+      for (const auto &postprocessor : make_postprocessors())
+        try
+          {
+            for (const auto &line : postprocessor->execute(context, summary))
+              lines.push_back(line);
+          }
+        catch (const OutputError &e)
+          {
+            summary.warn(e.what());
+            lines.push_back(std::string("warning: ") + e.what());
+            output_complete = false;
+          }
+      if (context.root)
+        try
+          {
+            write_file_atomically(context.directory + "/summary.json",
+                                  [&](std::ostream &o) { summary.write_json(o); });
+          }
+        catch (const OutputError &e)
+          {
+            lines.push_back(std::string("warning: ") + e.what());
+            output_complete = false;
+          }
+      return lines;
+    }
+
     /** The exit status, with its message on the error stream (rank 0). */
-    int exit_status(const RunOutcome &outcome, const std::string &dir, const bool root)
+    int exit_status(const RunOutcome &outcome, const std::string &dir, const bool root,
+                    const bool output_complete)
     {
       dealii::ConditionalOStream out(std::cerr, root);
       const IterationResult &result = outcome.result;
@@ -69,6 +138,12 @@ namespace dualcontact
               << "); the history is in " << dir << "/history.csv\n";
           return ExitCode::not_converged;
         }
+      if (!output_complete)
+        {
+          out << "dualcontact: error: converged, but a result file could not be written "
+                 "(see the warnings above; the files present are whole)\n";
+          return ExitCode::output_failed;
+        }
       return ExitCode::converged;
     }
   } // namespace
@@ -80,15 +155,30 @@ namespace dualcontact
     const bool root    = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
     dealii::ConditionalOStream out(std::cout, root);
     const std::string          dir = prepare_directory(cl, scene, locate, comm, root);
+    std::optional<ScreenLog>   log;
     if (root)
-      write_file_atomically(dir + "/parameters.prm", [&](std::ostream &o) {
-        prm.print_parameters(o, ParameterHandler::ShortPRM);
-      });
+      log.emplace(dir + "/log.txt");
+    out << version_line() << ", " << dealii::Utilities::MPI::n_mpi_processes(comm)
+        << " MPI rank(s)\n";
+    bool output_complete = true;
+    if (root)
+      try
+        {
+          write_file_atomically(dir + "/parameters.prm", [&](std::ostream &o) {
+            prm.print_parameters(o, ParameterHandler::ShortPRM);
+          });
+        }
+      catch (const OutputError &e)
+        {
+          std::cerr << "dualcontact: warning: " << e.what() << "\n";
+          output_complete = false;
+        }
 
     // Timings of every part; local to this rank, so no part's timer is collective.
     dealii::TimerOutput timer(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
     const auto          stamp  = make_stamp(scene.stamp);
     const auto          engine = make_engine({scene, cl.scene_file, *stamp, comm, locate, timer});
+    check_stamp_surface(engine->constraint_at(scene.loading.depth), *stamp, locate);
     out << "dualcontact: " << cl.scene_file << " -> " << dir << "/\n"
         << "  " << engine->describe() << ", " << algorithm_choices.name(scene.contact.algorithm)
         << " iteration, " << condition_choices.name(scene.contact.condition)
@@ -101,13 +191,7 @@ namespace dualcontact
     const SurfaceState state = solve.final_state();
     const RunContext   context{scene,           *engine, *stamp, state, solve.final_constraint(),
                                solve.outcome,   dir,     root,   comm};
-    Summary                  summary;
-    std::vector<std::string> lines;
-    for (const auto &postprocessor : make_postprocessors())
-      for (const auto &line : postprocessor->execute(context, summary))
-        lines.push_back(line);
-    if (root)
-      write_file_atomically(dir + "/summary.json", [&](std::ostream &o) { summary.write_json(o); });
+    const std::vector<std::string> lines = write_results(context, cl, output_complete);
 
     const IterationResult &result = solve.outcome.result;
     if (scene.loading.mode == LoadingMode::force)
@@ -119,6 +203,9 @@ namespace dualcontact
     for (const auto &line : lines)
       out << "  " << line << "\n";
     std::cout.flush();
-    return exit_status(solve.outcome, dir, root);
+    // Files are written on rank 0 (and FEM pieces on every rank): one verdict for all.
+    output_complete = dealii::Utilities::MPI::min(int(output_complete && solve.outcome.files_complete),
+                                                  comm) == 1;
+    return exit_status(solve.outcome, dir, root, output_complete);
   }
 } // namespace dualcontact

@@ -18,6 +18,7 @@ namespace dualcontact
     previous_traction = state.traction.values();
     first_change = lowest_level = block_log_sum = 0;
     without_progress                            = 0;
+    recent_changes.clear();
     return previous;
   }
 
@@ -85,6 +86,18 @@ namespace dualcontact
         if (without_progress >= W)
           return "the pressure change stayed at or above its first value for " +
                  std::to_string(W) + " iterations";
+        // A cycle below the first change (the first step can be the largest
+        // by far): a converging run's change falls, if slowly; one that has
+        // not fallen at all in W iterations repeats itself.
+        recent_changes.push_back(rec.max_change);
+        if (recent_changes.size() > W)
+          {
+            const double then = recent_changes.front();
+            recent_changes.pop_front();
+            if (then > 0 && rec.max_change >= (1 - 1e-9) * then)
+              return "the pressure change has not fallen in " + std::to_string(W) +
+                     " iterations (the iterate cycles)";
+          }
         return {};
       }
     // One with momentum or secants (or any scheme on an unsymmetric operator)

@@ -4,24 +4,70 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <csignal>
+#include <cstring>
 #include <unistd.h>
 
 namespace dualcontact
 {
+  namespace
+  {
+    // The temporary being written, for the signal handler: a plain buffer,
+    // since unlink() of it is all a handler may safely do.
+    char temporary_in_progress[4096] = "";
+
+    extern "C" void remove_temporary_and_reraise(const int signal)
+    {
+      if (temporary_in_progress[0] != '\0')
+        ::unlink(temporary_in_progress);
+      std::signal(signal, SIG_DFL);
+      std::raise(signal);
+    }
+  } // namespace
+
+  void remove_temporaries_on_signals()
+  {
+    for (const int signal : {SIGTERM, SIGINT, SIGHUP})
+      std::signal(signal, remove_temporary_and_reraise);
+  }
+
   void write_file_atomically(const std::string &path,
                              const std::function<void(std::ostream &)> &write)
   {
     const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-    {
-      std::ofstream out(temporary);
-      if (!out)
-        throw std::runtime_error("cannot write '" + temporary + "'");
-      write(out);
-      out.flush();
-      if (!out)
-        throw std::runtime_error("writing '" + temporary + "' failed");
-    }
-    std::filesystem::rename(temporary, path);
+    std::strncpy(temporary_in_progress, temporary.c_str(), sizeof(temporary_in_progress) - 1);
+    std::string problem;
+    try
+      {
+        std::ofstream out(temporary);
+        if (!out)
+          problem = "cannot be created";
+        else
+          {
+            write(out);
+            out.flush();
+            if (!out)
+              problem = "could not be written whole (disk full?)";
+          }
+      }
+    catch (const std::exception &)
+      {
+        // The writer's own exception (deal.II's spans a screen, with a stack
+        // trace) says no more than this.
+        problem = "could not be written whole (disk full?)";
+      }
+    std::error_code ignored;
+    if (problem.empty())
+      {
+        std::filesystem::rename(temporary, path, ignored);
+        if (ignored)
+          problem = "could not be renamed into place (" + ignored.message() + ")";
+      }
+    if (!problem.empty())
+      std::filesystem::remove(temporary, ignored);
+    temporary_in_progress[0] = '\0';
+    if (!problem.empty())
+      throw OutputError("'" + path + "' " + problem);
   }
 
   void prepare_output_directory(const std::string &directory, const std::string &origin)

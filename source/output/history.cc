@@ -18,10 +18,13 @@ namespace dualcontact
   void HistoryWriter::write(const IterationRecord &r, const unsigned int load_step,
                             const double depth, const double centre_pressure)
   {
+    if (broken)
+      return;
     out << r.iteration << ',' << load_step << ',' << std::setprecision(10) << depth
         << ',' << r.pressure_norm << ',' << centre_pressure << ',' << r.max_change
         << ',' << r.points_in_contact << '\n';
     out.flush();
+    broken = !out;
   }
 
 } // namespace dualcontact

@@ -55,9 +55,12 @@ namespace dualcontact
           out << (*b ? "true" : "false");
         else
           out << json_string(std::get<std::string>(v));
-        out << (i + 1 < entries.size() ? ",\n" : "\n");
+        out << ",\n";
       }
-    out << "}\n";
+    out << "  \"warnings\": [";
+    for (unsigned int i = 0; i < warning_list.size(); ++i)
+      out << (i == 0 ? "\n    " : ",\n    ") << json_string(warning_list[i]);
+    out << (warning_list.empty() ? "]\n" : "\n  ]\n") << "}\n";
   }
 
 } // namespace dualcontact

@@ -25,15 +25,20 @@ namespace dualcontact
            "                               print every entry with its default,\n"
            "                               unit, allowed values and description\n"
            "  --check                      validate the scene and exit\n"
+           "  --version                    the version, git revision, deal.II and\n"
+           "                               Trilinos versions\n"
            "  --help                       this text\n"
            "\n"
            "Exit status: 0 converged, 2 bad input, 3 not converged within the\n"
-           "iteration cap, 4 diverged, 5 a linear solve failed, 1 internal error.\n";
+           "iteration cap, 4 diverged, 5 a linear solve failed, 6 converged but a\n"
+           "result file could not be written, 1 internal error.\n";
   }
 
   CommandLine parse_command_line(int argc, char **argv)
   {
     CommandLine cl;
+    for (int i = 0; i < argc; ++i)
+      cl.invocation += (i > 0 ? " " : "") + std::string(argv[i]);
     for (int i = 1; i < argc; ++i)
       {
         const std::string arg = argv[i];
@@ -44,6 +49,8 @@ namespace dualcontact
         };
         if (arg == "--help" || arg == "-h")
           cl.help = true;
+        else if (arg == "--version")
+          cl.version = true;
         else if (arg == "--check")
           cl.check_only = true;
         else if (arg == "--output")
@@ -78,7 +85,7 @@ namespace dualcontact
           throw InputError("command line: more than one scene file ('" +
                            cl.scene_file + "', '" + arg + "')");
       }
-    if (cl.scene_file.empty() && !cl.help && cl.print_parameters.empty())
+    if (cl.scene_file.empty() && !cl.help && !cl.version && cl.print_parameters.empty())
       throw InputError("command line: no scene file given (see --help)");
     return cl;
   }

@@ -11,6 +11,7 @@
   X(friction)                         \
   X(rolling)                          \
   X(tolerance_check)                  \
+  X(model_warnings)                   \
   X(profiles)                         \
   X(fields)                           \
   X(run_info)

@@ -39,6 +39,7 @@ namespace dualcontact
       }
 
       double       height(const Point<2> &p) const override { return f.value(p); }
+      std::string  defining_entry() const override { return "Stamp/Profile"; }
       Tensor<1, 2> height_gradient(const Point<2> &p) const override
       {
         // Central differences, step relative to the stamp's length scale.

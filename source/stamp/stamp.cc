@@ -33,6 +33,10 @@ namespace dualcontact
       const Tensor<1, 2> g = height_gradient(Point<2>(y[0], y[1]));
       return n[2] + g[0] * n[0] + g[1] * n[1];
     };
+    // A surface that is not a number above x is the user's to fix, not
+    // "out of reach": pass it on for the run to refuse.
+    if (const double above = height(Point<2>(x[0], x[1])); std::isnan(above))
+      return above;
     if (n[2] >= 0 && dpsi(0) >= 0)
       return out_of_reach; // facing away from the stamp
     double t = 0;

@@ -23,6 +23,7 @@ namespace dualcontact
     constexpr int not_converged    = 3;
     constexpr int diverged         = 4;
     constexpr int linear_solver_failed = 5;
+    constexpr int output_failed        = 6; ///< converged, but a result file could not be written
   } // namespace ExitCode
 
   /** @brief A user mistake; what() is the full, human-readable message. */

@@ -83,6 +83,13 @@ namespace dualcontact
     /** @brief True when every rank writes its piece of the fields. */
     virtual bool fields_on_every_rank() const { return false; }
 
+    /**
+     * @brief A warning if the contact reaches the edge of the modelled
+     * surface, where the answer is cut (empty if not, or if the engine
+     * cannot tell).
+     */
+    virtual std::string edge_warning(const ContactSets &) const { return {}; }
+
     /** @brief Engine-specific entries of summary.json. */
     virtual void add_to_summary(Summary &summary) const = 0;
 

@@ -11,6 +11,7 @@
 #include <dualcontact/contact/surface_state.h>
 #include <dualcontact/iteration/parameters.h>
 
+#include <deque>
 #include <optional>
 #include <string>
 
@@ -64,6 +65,7 @@ namespace dualcontact
     Vector<double>        previous_traction;
     IterationRecord       previous{};
     double                first_change = 0, lowest_level = 0, block_log_sum = 0;
+    std::deque<double>    recent_changes; ///< the last W changes (monotone schemes)
     unsigned int          without_progress = 0;
 
     double                     rule_measure(const IterationRecord &record) const;

@@ -8,15 +8,32 @@
 
 #include <functional>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace dualcontact
 {
-  /** @brief Write @p path by @p write into a temporary file, then rename. */
+  /** @brief A result file that could not be written (disk full, ...). */
+  struct OutputError : std::runtime_error
+  {
+    using std::runtime_error::runtime_error;
+  };
+
+  /**
+   * @brief Write @p path by @p write into a temporary file, then rename. On
+   * failure (also an exception from @p write) the temporary is removed and
+   * OutputError thrown: the file is then absent, or as it was before.
+   */
   void write_file_atomically(const std::string &path,
                              const std::function<void(std::ostream &)> &write);
+
+  /**
+   * @brief SIGTERM, SIGINT and SIGHUP remove the temporary file being
+   * written, then end the process as the signal would have.
+   */
+  void remove_temporaries_on_signals();
 
   /**
    * @brief Create @p directory (and parents) and check that a file can be

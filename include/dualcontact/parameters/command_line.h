@@ -24,6 +24,8 @@ namespace dualcontact
     std::string print_parameters; ///< "", "prm" or "json"
     bool        check_only = false;
     bool        help       = false;
+    bool        version    = false;
+    std::string invocation; ///< the whole command line, as typed (for summary.json)
   };
 
   /** @brief Parse argv; throws InputError on a malformed command line. */

@@ -69,6 +69,9 @@ namespace dualcontact
     /** @brief The gap value standing for "out of reach" [L]. */
     static constexpr double out_of_reach = 1e30;
 
+    /** @brief The entry to name when the stamp's surface is at fault. */
+    virtual std::string defining_entry() const { return "Stamp/Shape"; }
+
     /** @brief Radius of curvature at the tip for Hertz's comparison; 0: flat or none. */
     virtual double hertz_radius() const { return 0.; }
 

@@ -75,7 +75,7 @@ namespace dualcontact
           if (dim == 2 || std::abs(p[k][1]) < 1e-8 * (1 + std::abs(p[k][0])))
             line.push_back(k);
         std::sort(line.begin(), line.end(), [&](unsigned a, unsigned b) { return p[a][0] < p[b][0]; });
-        std::vector<double> x, x3, pressure, w, gap;
+        std::vector<double> x, x3, pressure, w, gap, deformed;
         for (const unsigned k : line)
           {
             x.push_back(p[k][0]);
@@ -83,8 +83,10 @@ namespace dualcontact
             pressure.push_back(0. - state.traction(k, 0));
             w.push_back(state.displacement(k, 0));
             gap.push_back(c.gap[k]);
+            deformed.push_back(c.gap[k] - state.displacement(k, 0));
           }
-        return Columns{{"x", x}, {"x3", x3}, {"pressure", pressure}, {"w", w}, {"gap", gap}};
+        return Columns{{"x", x},   {"x3", x3},          {"pressure", pressure},
+                       {"w", w},   {"initial_gap", gap}, {"deformed_gap", deformed}};
       }
 
       void write_fields(const std::string &dir, const SurfaceState &state,

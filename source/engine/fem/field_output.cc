@@ -114,7 +114,7 @@ namespace dualcontact
       dim, DataComponentInterpretation::component_is_part_of_vector);
     data_out.add_data_vector(solution, names, DataOut<dim>::type_dof_data, kinds);
     data_out.add_data_vector(contact.dofs, contact.ghosted[0], "contact_pressure");
-    data_out.add_data_vector(contact.dofs, contact.ghosted[1], "gap");
+    data_out.add_data_vector(contact.dofs, contact.ghosted[1], "initial_gap");
     data_out.add_data_vector(contact.dofs, contact.ghosted[2], "contact_set");
     data_out.add_data_vector(stresses.back(), "von_mises");
     unsigned k = 0;

@@ -79,9 +79,14 @@ namespace dualcontact
         for (auto &v : magnitude)
           v = 0. - v;
         const Vector<double> contact = state.sets.contact_indicator();
-        std::vector<std::pair<std::string, const Vector<double> *>> fields{
-          {"pressure", &magnitude}, {"u_x", &u[0]}, {"u_y", &u[1]},
-          {"u_z", &u[2]},           {"gap", &c.gap}, {"contact", &contact}};
+        const Vector<double> deformed = deformed_gap(state, c);
+        std::vector<std::pair<std::string, const Vector<double> *>> fields{{"pressure", &magnitude}};
+        for (unsigned int axis = 0; axis < 3; ++axis)
+          if (u[axis].size() > 0)
+            fields.emplace_back(std::string("u_") + "xyz"[axis], &u[axis]);
+        fields.insert(fields.end(), {{"initial_gap", &c.gap},
+                                     {"deformed_gap", &deformed},
+                                     {"contact", &contact}});
         // With friction: the tangential traction in the contact frame and
         // the status, 0 separated, 1 stick, 2 slip.
         std::vector<Vector<double>> friction;
@@ -103,6 +108,23 @@ namespace dualcontact
             fields.insert(fields.end(), {{"slip_t1", &slip[0]}, {"slip_t2", &slip[1]}});
           }
         write_surface_vtu(dir + "/surface.vtu", grid, fields);
+      }
+
+      std::string edge_warning(const ContactSets &sets) const override
+      {
+        const unsigned int m = grid.cells_per_side();
+        unsigned int       on_edge = 0;
+        for (unsigned int i = 0; i < m; ++i)
+          for (const unsigned int k :
+               {grid.index(i, 0), grid.index(i, m - 1), grid.index(0, i), grid.index(m - 1, i)})
+            on_edge += sets.in_contact(k);
+        if (on_edge == 0)
+          return {};
+        std::ostringstream s;
+        s << "the contact reaches the edge of the half-space grid (" << on_edge
+          << " border cells in contact, corners counted twice): the pressure beyond it is "
+             "missing and the answer is cut; enlarge Body/Half-space/Grid side length";
+        return s.str();
       }
 
       void add_to_summary(Summary &summary) const override
@@ -146,9 +168,14 @@ namespace dualcontact
         std::vector<double> s;
         for (unsigned int i = 0; i < grid.cells_per_side(); ++i)
           s.push_back(grid.centre(grid.index(i, 0))[0]);
-        std::vector<std::pair<std::string, Vector<double>>> fields{
-          {"pressure", state.pressure()}, {"u_x", u[0]}, {"u_y", u[1]}, {"u_z", u[2]}, {"gap", c.gap}};
+        std::vector<std::pair<std::string, Vector<double>>> fields{{"pressure", state.pressure()}};
         fields[0].second *= -1.;
+        // u_x, u_y only where computed (not with the normal block alone).
+        for (unsigned int axis = 0; axis < 3; ++axis)
+          if (u[axis].size() > 0)
+            fields.emplace_back(std::string("u_") + "xyz"[axis], u[axis]);
+        fields.emplace_back("initial_gap", c.gap);
+        fields.emplace_back("deformed_gap", deformed_gap(state, c));
         for (unsigned int j = 1; j < state.traction.n_components(); ++j)
           fields.emplace_back("traction_t" + std::to_string(j), state.traction.component(j));
         for (unsigned int j = 1; j < state.rolling_slip.n_components(); ++j)
@@ -162,6 +189,16 @@ namespace dualcontact
             columns.emplace_back(name, column);
           }
         return columns;
+      }
+
+      /** g - c . u: what is left of the gap once the body has deformed (0 in contact). */
+      static Vector<double> deformed_gap(const SurfaceState &state, const ContactConstraint &c)
+      {
+        Vector<double> g = c.gap;
+        if (state.displacement.n_points() == g.size())
+          for (unsigned int k = 0; k < g.size(); ++k)
+            g[k] -= state.displacement(k, 0);
+        return g;
       }
 
       ContactConstraint constraint_for(const double depth) const

@@ -122,11 +122,12 @@ namespace dualcontact
     to_traction(t);
     matrix->vmult(response, traction);
     std::array<Vector<double>, 3> u;
-    for (auto &component : u)
-      component.reinit(n);
     for (unsigned int c = 0; c < nc; ++c)
-      for (unsigned int k = 0; k < n; ++k)
-        u[matrix->axis(c)][k] = response[c * n + k];
+      {
+        u[matrix->axis(c)].reinit(n);
+        for (unsigned int k = 0; k < n; ++k)
+          u[matrix->axis(c)][k] = response[c * n + k];
+      }
     return u;
   }
 } // namespace dualcontact

@@ -40,8 +40,8 @@ namespace dualcontact
 
     /**
      * @brief Surface displacement components u_x, u_y, u_z (x3 into the body)
-     * under the traction @p t; tangential ones are zero when only the normal
-     * block is modelled.
+     * under the traction @p t; the tangential ones are empty vectors when
+     * only the normal block is modelled (they are not computed).
      */
     std::array<Vector<double>, 3> displacement(const SurfaceField &t) const;
 

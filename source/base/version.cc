@@ -1,0 +1,22 @@
+#include <dualcontact/base/version.h>
+
+#include <deal.II/base/config.h>
+
+#include <Trilinos_version.h>
+
+namespace dualcontact
+{
+  const BuildInfo &build_info()
+  {
+    static const BuildInfo info{DUALCONTACT_VERSION, DUALCONTACT_GIT_REVISION,
+                                DEAL_II_PACKAGE_VERSION, TRILINOS_VERSION_STRING};
+    return info;
+  }
+
+  std::string version_line()
+  {
+    const BuildInfo &b = build_info();
+    return "dualcontact " + b.version + " (git " + b.git_revision + "), deal.II " +
+           b.dealii_version + ", Trilinos " + b.trilinos_version;
+  }
+} // namespace dualcontact
