@@ -37,11 +37,14 @@ if(GIT_FOUND)
     set(DUALCONTACT_GIT_REVISION "${_revision}")
   endif()
 endif()
-set_source_files_properties(${PROJECT_SOURCE_DIR}/source/base/version.cc PROPERTIES
-  COMPILE_DEFINITIONS "DUALCONTACT_VERSION=\"${PROJECT_VERSION}\";DUALCONTACT_GIT_REVISION=\"${DUALCONTACT_GIT_REVISION}\"")
+# A generated header read by source/base/version.cc alone, so a new revision
+# recompiles that one file.
+configure_file(${PROJECT_SOURCE_DIR}/source/base/version_config.h.in
+               ${CMAKE_BINARY_DIR}/generated/version_config.h @ONLY)
 
 add_library(dualcontact_lib ${DUALCONTACT_SOURCES})
-target_include_directories(dualcontact_lib PUBLIC include ${FFTW3_INCLUDE_DIR})
+target_include_directories(dualcontact_lib PUBLIC include ${FFTW3_INCLUDE_DIR}
+                           PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(dualcontact_lib ${FFTW3_LIBRARY})
 deal_ii_setup_target(dualcontact_lib)
 

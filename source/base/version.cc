@@ -1,5 +1,7 @@
 #include <dualcontact/base/version.h>
 
+#include "version_config.h"
+
 #include <deal.II/base/config.h>
 
 #include <Trilinos_version.h>
