@@ -2,6 +2,10 @@
 #include <dualcontact/engine/halfspace/operator.h>
 #include <dualcontact/output/surface_vtu.h>
 
+#include <deal.II/base/mpi.h>
+
+#include <iostream>
+#include <new>
 #include <sstream>
 
 namespace dualcontact
@@ -22,11 +26,32 @@ namespace dualcontact
         dealii::TimerOutput::Scope scope(context.timer, "half-space: influence operator");
         for (unsigned int k = 0; k < grid.n_cells(); ++k)
           points.push_back(grid.centre(k));
-        op = std::make_unique<HalfSpaceOperator>(grid, scene.material.shear_modulus,
-                                                 scene.material.poisson_ratio,
-                                                 constraint_for(scene.loading.depth),
-                                                 scene.contact.law->n_components(), use_fft,
-                                                 scene.body.half_space.fft_planning);
+        const ContactConstraint first = constraint_for(scene.loading.depth);
+        // [B] needs its 3 x 3 blocks wherever the constraint or the law has
+        // tangential parts (the operator decides the same way).
+        const unsigned int blocks = first.normal_only && scene.contact.law->n_components() == 1 ? 1 : 3;
+        const double megabytes =
+          InfluenceOperator::estimated_bytes(grid.cells_per_side(), blocks, use_fft) / 1048576.;
+        const bool root = dealii::Utilities::MPI::this_mpi_process(context.communicator) == 0;
+        if (root && megabytes > 256)
+          std::cout << "  half-space: building [B] on " << grid.cells_per_side() << " x "
+                    << grid.cells_per_side() << " cells, about " << int(megabytes)
+                    << " MB per rank" << std::endl;
+        try
+          {
+            op = std::make_unique<HalfSpaceOperator>(grid, scene.material.shear_modulus,
+                                                     scene.material.poisson_ratio, first,
+                                                     scene.contact.law->n_components(), use_fft,
+                                                     scene.body.half_space.fft_planning);
+          }
+        catch (const std::bad_alloc &)
+          {
+            throw entry_error(context.locate, "Body/Half-space/Grid cells per side",
+                              std::to_string(grid.cells_per_side()) + " needs about " +
+                                std::to_string(int(megabytes)) +
+                                " MB per rank for the influence operator, and that much "
+                                "memory could not be had; use a smaller grid");
+          }
       }
 
       std::string name() const override { return "half-space"; }

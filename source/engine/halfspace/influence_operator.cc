@@ -1,6 +1,8 @@
 #include <dualcontact/engine/halfspace/kernels.h>
 #include <dualcontact/engine/halfspace/influence_operator.h>
 
+#include <new>
+
 #include <fftw3.h>
 
 #include <cstring>
@@ -30,8 +32,10 @@ namespace dualcontact
         fftw_free(s);
       fftw_free(sum_spectrum);
       fftw_free(real_work);
-      fftw_destroy_plan(forward);
-      fftw_destroy_plan(backward);
+      if (forward)
+        fftw_destroy_plan(forward);
+      if (backward)
+        fftw_destroy_plan(backward);
     }
   };
 
@@ -81,23 +85,46 @@ namespace dualcontact
     return b;
   }
 
+  std::size_t InfluenceOperator::estimated_bytes(const unsigned int m, const unsigned int nc,
+                                                 const bool use_fft)
+  {
+    const std::size_t cells = std::size_t(m) * m;
+    if (!use_fft)
+      return sizeof(double) * nc * cells * nc * cells;
+    const std::size_t n = 2 * std::size_t(m), n_complex = n * (n / 2 + 1);
+    // nc^2 kernel spectra, nc traction spectra, the sum spectrum, the real work array.
+    return sizeof(fftw_complex) * n_complex * (nc * nc + nc + 1) + sizeof(double) * n * n;
+  }
+
+  namespace
+  {
+    /** FFTW's allocators return null when memory runs out: say so, not segfault. */
+    template <typename T>
+    T checked(T p)
+    {
+      if (p == nullptr)
+        throw std::bad_alloc();
+      return p;
+    }
+  } // namespace
+
   void InfluenceOperator::setup_fft(const FftPlanning planning)
   {
     fft              = std::make_unique<FftData>();
     const unsigned m = grid.cells_per_side(), n = 2 * m, nc = n_components();
     fft->n           = n;
     fft->n_complex   = n * (n / 2 + 1);
-    fft->real_work   = fftw_alloc_real(n * n);
-    fft->sum_spectrum = fftw_alloc_complex(fft->n_complex);
+    fft->real_work   = checked(fftw_alloc_real(n * n));
+    fft->sum_spectrum = checked(fftw_alloc_complex(fft->n_complex));
     for (unsigned int c = 0; c < nc; ++c)
-      fft->traction_spectra.push_back(fftw_alloc_complex(fft->n_complex));
+      fft->traction_spectra.push_back(checked(fftw_alloc_complex(fft->n_complex)));
 
     // Plans are made once, for these arrays. FFTW_ESTIMATE keeps the result
     // independent of timing measurements (reproducible to the last bit);
     // FFTW_MEASURE times candidate plans, so their rounding may differ.
     const unsigned flags = planning == FftPlanning::measure ? FFTW_MEASURE : FFTW_ESTIMATE;
-    fft->forward  = fftw_plan_dft_r2c_2d(n, n, fft->real_work, fft->sum_spectrum, flags);
-    fft->backward = fftw_plan_dft_c2r_2d(n, n, fft->sum_spectrum, fft->real_work, flags);
+    fft->forward  = checked(fftw_plan_dft_r2c_2d(n, n, fft->real_work, fft->sum_spectrum, flags));
+    fft->backward = checked(fftw_plan_dft_c2r_2d(n, n, fft->sum_spectrum, fft->real_work, flags));
 
     // Kernel of block (a, b) at offset (di, dj), stored at the circular
     // position (di mod n, dj mod n). Row-major: index (row = dj, col = di).
@@ -114,7 +141,7 @@ namespace dualcontact
                   axis(a), axis(b), di * h, dj * h, half, half, shear_modulus,
                   poisson_ratio);
               }
-          auto *s = fftw_alloc_complex(fft->n_complex);
+          auto *s = checked(fftw_alloc_complex(fft->n_complex));
           fftw_execute_dft_r2c(fft->forward, fft->real_work, s);
           fft->spectrum.push_back(s);
         }

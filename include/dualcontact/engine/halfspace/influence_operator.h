@@ -78,6 +78,14 @@ namespace dualcontact
     /** @brief Bytes held by the operator (matrix or spectra plus work arrays). */
     std::size_t memory_consumption() const;
 
+    /**
+     * @brief What memory_consumption() will be for an M x M grid with
+     * @p n_components components, before anything is allocated: the scene
+     * is told before it waits, and refused clearly if it cannot have it.
+     */
+    static std::size_t estimated_bytes(unsigned int cells_per_side, unsigned int n_components,
+                                       bool use_fft);
+
   private:
     struct FftData;
 

@@ -1,0 +1,38 @@
+#!/usr/bin/python3
+"""A grid whose influence operator cannot be allocated (M = 2048 under a
+1.5 GB address-space limit) is refused with a message naming the entry and
+the memory it needs (exit 2), after saying how much it is about to build;
+it used to end in a segmentation fault.
+
+  check_memory_limit.py DUALCONTACT TOP
+"""
+import os
+import resource
+import subprocess
+import sys
+
+dc, top = sys.argv[1], sys.argv[2]
+limit = 1500 * 1024 * 1024
+
+
+def limited():
+    resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+
+try:
+    run = subprocess.run([dc, "--output", os.path.join(os.path.dirname(dc), "memory_limit_out"),
+                          "--set", "Body/Half-space/Grid cells per side=2048",
+                          os.path.join(top, "prm", "ball_halfspace.prm")],
+                         preexec_fn=limited, capture_output=True, text=True, timeout=600)
+except (ValueError, OSError) as e:
+    print(f"SKIPPED: cannot limit the address space here ({e})")
+    sys.exit(0)
+print(run.stdout[-400:], run.stderr[-400:])
+ok = (run.returncode == 2 and "about 512 MB" in run.stdout
+      and "entry 'Body/Half-space/Grid cells per side': 2048 needs about 512 MB" in run.stderr)
+if not ok and "building [B]" not in run.stdout:
+    # It never reached the operator: the libraries alone want more here.
+    print(f"SKIPPED: the program does not start under a {limit >> 20} MB limit on this machine")
+    sys.exit(0)
+print("refused as expected" if ok else f"FAIL: exit {run.returncode}")
+sys.exit(0 if ok else 1)
