@@ -23,6 +23,8 @@ foreach(source ${unit_sources})
   string(REPLACE "/" "_" target test_${name})
   add_executable(${target} ${source})
   target_link_libraries(${target} dualcontact_lib)
+  # For the test meshes and geometries under prm/ and tests/.
+  target_compile_definitions(${target} PRIVATE DUALCONTACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   deal_ii_setup_target(${target})
   add_test(NAME ${name} COMMAND ${target})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPI_ENV}")

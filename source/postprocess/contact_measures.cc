@@ -20,12 +20,13 @@ namespace dualcontact
         const Vector<double>    &areas      = context.engine.body().point_areas();
         const double             symmetry   = context.engine.symmetry_factor();
         const double force = total_normal_force(state.traction, constraint, areas, symmetry);
-        double       max_pressure = 0, area = 0;
-        double       penetration  = -std::numeric_limits<double>::infinity();
+        // Force and area from the nodal values; the pressure as a field.
+        const Vector<double> pressure = context.engine.body().pointwise_pressure(state.pressure());
+        double               max_pressure = 0, area = 0;
+        double               penetration  = -std::numeric_limits<double>::infinity();
         for (unsigned int k = 0; k < state.traction.n_points(); ++k)
           {
-            const double p = state.traction(k, 0);
-            max_pressure   = std::max(max_pressure, -p);
+            max_pressure = std::max(max_pressure, -pressure[k]);
             if (state.sets.in_contact(k))
               {
                 area += symmetry * areas[k];
@@ -37,7 +38,7 @@ namespace dualcontact
         const double radius       = plane_strain ? 0.5 * area : std::sqrt(area / M_PI);
         summary.add("total_force", force);
         summary.add("max_pressure", max_pressure);
-        summary.add("centre_pressure", 0. - context.engine.at_centre(state.pressure()));
+        summary.add("centre_pressure", 0. - context.engine.at_centre(pressure));
         summary.add("contact_area", area);
         summary.add("contact_radius", radius);
         summary.add("in_contact", area > 0);

@@ -47,6 +47,15 @@ namespace dualcontact
     /** @brief Area of each contact point's share of S_c [L^2]. */
     virtual const Vector<double> &point_areas() const = 0;
 
+    /**
+     * @brief The pressure as a field's values at the points, from the
+     * iteration's nodal pressures (nodal force / area). The same wherever a
+     * nodal force is a pressure times an area; not on quadratic triangles,
+     * whose vertex forces are near zero under any pressure (the FEM body
+     * solves with its consistent surface mass there).
+     */
+    virtual Vector<double> pointwise_pressure(const Vector<double> &nodal) const { return nodal; }
+
     /** @brief Number of compliance/stiffness applications so far, and their time. */
     unsigned int n_applications      = 0;
     double       application_seconds = 0;

@@ -50,13 +50,13 @@ namespace dualcontact
           c.set_inhomogeneity(node.dofs[m], w ? (*w)[k] / cm : 0.);
         }
     DoFTools::make_hanging_node_constraints(space.dof_handler, c);
-    VectorTools::interpolate_boundary_values(space.mapping, space.dof_handler, BoundaryId::fixed,
+    VectorTools::interpolate_boundary_values(*space.mapping, space.dof_handler, BoundaryId::fixed,
                                              Functions::ZeroFunction<dim>(dim), c);
     for (const unsigned id : {BoundaryId::symmetry_x, BoundaryId::symmetry_y})
       {
         ComponentMask mask(dim, false);
         mask.set(id == BoundaryId::symmetry_x ? 0 : 1, true);
-        VectorTools::interpolate_boundary_values(space.mapping, space.dof_handler, id,
+        VectorTools::interpolate_boundary_values(*space.mapping, space.dof_handler, id,
                                                  Functions::ZeroFunction<dim>(dim), c, mask);
       }
     c.close();

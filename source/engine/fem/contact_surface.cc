@@ -27,9 +27,33 @@ namespace dualcontact
     }
 
     /**
+     * Which of a cell's dofs lie on its face @p f, from the face's own dof
+     * list (exact for every element; a shape function's small round-off on
+     * a face it does not touch must not make a node of it).
+     */
+    template <int dim>
+    std::vector<bool> dofs_on_face(const typename DoFHandler<dim>::active_cell_iterator &cell,
+                                   const unsigned int f, const std::vector<types::global_dof_index> &dofs)
+    {
+      std::vector<types::global_dof_index> face_dofs(cell->get_fe().n_dofs_per_face(f));
+      cell->face(f)->get_dof_indices(face_dofs);
+      std::vector<bool> on(dofs.size());
+      for (unsigned i = 0; i < dofs.size(); ++i)
+        on[i] = std::find(face_dofs.begin(), face_dofs.end(), dofs[i]) != face_dofs.end();
+      return on;
+    }
+
+    /**
      * Area-weighted normals and lumped areas, summed over the faces of owned
      * cells into vectors of the displacement layout (normal component c at
      * the node's dof c; area at its first dof), then completed across ranks.
+     *
+     * On quadrilateral and hexahedral faces a node's area is the row sum of
+     * the face mass, the integral of its shape function. A quadratic
+     * triangle's vertex functions integrate to zero, so on simplices the
+     * diagonal of the face mass is scaled to the face's area instead (HRZ
+     * lumping; the same as the row sum for linear triangles): every node
+     * keeps a positive area, and the areas still add up to the surface's.
      */
     template <int dim>
     std::pair<TrilinosWrappers::MPI::Vector, TrilinosWrappers::MPI::Vector>
@@ -37,10 +61,11 @@ namespace dualcontact
     {
       const auto                   &fe = space.fe;
       TrilinosWrappers::MPI::Vector normal_sum(space.owned, space.comm), area_sum(space.owned, space.comm);
-      const QGauss<dim - 1>         quadrature(fe.degree + 1);
-      FEFaceValues<dim> fv(space.mapping, fe, quadrature,
+      const Quadrature<dim - 1>     quadrature = space.face_quadrature(fe.degree + 1);
+      FEFaceValues<dim> fv(*space.mapping, fe, quadrature,
                            update_values | update_normal_vectors | update_JxW_values);
       std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      std::vector<double>                  a(fe.n_dofs_per_cell()), n(fe.n_dofs_per_cell());
       for (const auto &cell : space.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           for (const unsigned f : cell->face_indices())
@@ -48,21 +73,34 @@ namespace dualcontact
               {
                 fv.reinit(cell, f);
                 cell->get_dof_indices(dofs);
+                const std::vector<bool> on_face = dofs_on_face<dim>(cell, f, dofs);
+                double face_area = 0, diagonal_sum = 0;
+                for (unsigned q = 0; q < quadrature.size(); ++q)
+                  face_area += fv.JxW(q);
                 for (unsigned i = 0; i < fe.n_dofs_per_cell(); ++i)
                   {
+                    a[i] = n[i] = 0;
+                    if (!on_face[i])
+                      continue;
                     const unsigned c = fe.system_to_component_index(i).first;
-                    double         a = 0, n = 0;
                     for (unsigned q = 0; q < quadrature.size(); ++q)
                       {
-                        const double phi = fv.shape_value_component(i, q, c) * fv.JxW(q);
-                        a += phi;
-                        n += phi * fv.normal_vector(q)[c];
+                        const double phi    = fv.shape_value_component(i, q, c);
+                        const double weight = (space.simplex ? phi * phi : phi) * fv.JxW(q);
+                        a[i] += weight;
+                        n[i] += weight * fv.normal_vector(q)[c];
                       }
-                    if (a == 0 && n == 0)
-                      continue;
-                    normal_sum[dofs[i]] += n;
                     if (c == 0)
-                      area_sum[dofs[i]] += a;
+                      diagonal_sum += a[i];
+                  }
+                const double scale = space.simplex ? face_area / diagonal_sum : 1.;
+                for (unsigned i = 0; i < fe.n_dofs_per_cell(); ++i)
+                  {
+                    if (a[i] == 0 && n[i] == 0)
+                      continue;
+                    normal_sum[dofs[i]] += scale * n[i];
+                    if (fe.system_to_component_index(i).first == 0)
+                      area_sum[dofs[i]] += scale * a[i];
                   }
               }
       normal_sum.compress(VectorOperation::add);
@@ -113,9 +151,10 @@ namespace dualcontact
           if (on_contact_face<dim>(cell, f))
             {
               cell->get_dof_indices(dofs);
+              const std::vector<bool> on_face = dofs_on_face<dim>(cell, f, dofs);
               for (unsigned i = 0; i < fe.n_dofs_per_cell(); ++i)
                 {
-                  if (fe.system_to_component_index(i).first != 0 || !fe.has_support_on_face(i, f) ||
+                  if (fe.system_to_component_index(i).first != 0 || !on_face[i] ||
                       !space.owned.is_element(dofs[i]) || owned_nodes.count(dofs[i]))
                     continue;
                   Node           node = node_at(fe, i, dofs);
@@ -131,7 +170,7 @@ namespace dualcontact
                     continue;
                   owned_nodes[dofs[i]] = node;
                   const Point<3> x3    = to_3d<dim>(
-                    space.mapping.transform_unit_to_real_cell(cell, fe.get_unit_support_points()[i]));
+                    space.mapping->transform_unit_to_real_cell(cell, fe.get_unit_support_points()[i]));
                   mine.push_back({double(dofs[i]), {x3[0], x3[1], x3[2]}, {n3[0], n3[1], n3[2]},
                                   area_sum[dofs[i]]});
                 }

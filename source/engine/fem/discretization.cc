@@ -1,18 +1,44 @@
 #include <dualcontact/engine/fem/discretization.h>
 
+#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_simplex_p.h>
+#include <deal.II/fe/mapping_fe.h>
+#include <deal.II/fe/mapping_q.h>
 
 namespace dualcontact
 {
+  namespace
+  {
+    template <int dim>
+    std::unique_ptr<dealii::FiniteElement<dim>> lagrange_element(const bool simplex, const unsigned degree)
+    {
+      if (simplex)
+        return std::make_unique<dealii::FE_SimplexP<dim>>(degree);
+      return std::make_unique<dealii::FE_Q<dim>>(degree);
+    }
+
+    template <int dim>
+    std::unique_ptr<const dealii::Mapping<dim>> geometry_mapping(const bool simplex, const unsigned degree)
+    {
+      // On simplices the mapping is itself a Lagrange element (MappingFE);
+      // on hexahedra MappingQ, which follows the manifolds.
+      if (simplex)
+        return std::make_unique<dealii::MappingFE<dim>>(dealii::FE_SimplexP<dim>(degree));
+      return std::make_unique<dealii::MappingQ<dim>>(degree);
+    }
+  } // namespace
+
   template <int dim>
   FemDiscretization<dim>::FemDiscretization(const FiniteElementParameters &parameters,
                                             const MeshContext &context, MPI_Comm communicator,
                                             const double G, const double nu)
     : comm(communicator)
     , tria(make_body_mesh<dim>(parameters, context, communicator))
-    , fe(dealii::FE_Q<dim>(parameters.degree), dim)
-    , mapping(parameters.shape->mapping_degree(parameters.degree))
+    , simplex(tria->all_reference_cells_are_simplex())
+    , fe(*lagrange_element<dim>(simplex, parameters.degree), dim)
+    , mapping(geometry_mapping<dim>(simplex, parameters.shape->mapping_degree(parameters.degree)))
     , dof_handler(*tria)
     , shear_modulus(G)
     , poisson_ratio(nu)
@@ -20,6 +46,28 @@ namespace dualcontact
     dof_handler.distribute_dofs(fe);
     owned = dof_handler.locally_owned_dofs();
     dealii::DoFTools::extract_locally_relevant_dofs(dof_handler, relevant);
+  }
+
+  template <int dim>
+  std::unique_ptr<dealii::FiniteElement<dim>> FemDiscretization<dim>::scalar_element() const
+  {
+    return lagrange_element<dim>(simplex, fe.degree);
+  }
+
+  template <int dim>
+  dealii::Quadrature<dim> FemDiscretization<dim>::cell_quadrature(const unsigned n) const
+  {
+    if (simplex)
+      return dealii::QGaussSimplex<dim>(n);
+    return dealii::QGauss<dim>(n);
+  }
+
+  template <int dim>
+  dealii::Quadrature<dim - 1> FemDiscretization<dim>::face_quadrature(const unsigned n) const
+  {
+    if (simplex)
+      return dealii::QGaussSimplex<dim - 1>(n);
+    return dealii::QGauss<dim - 1>(n);
   }
 
   template struct FemDiscretization<2>;

@@ -26,7 +26,7 @@ namespace dualcontact
     std::vector<std::vector<double>> rigid_body_modes(const FemDiscretization<dim> &space)
     {
       std::map<types::global_dof_index, Point<dim>> support;
-      DoFTools::map_dofs_to_support_points(space.mapping, space.dof_handler, support);
+      DoFTools::map_dofs_to_support_points(*space.mapping, space.dof_handler, support);
       const unsigned int               n_modes = dim == 3 ? 6 : 3;
       std::vector<std::vector<double>> modes(n_modes, std::vector<double>(space.owned.n_elements()));
       std::vector<types::global_dof_index> dofs(space.fe.n_dofs_per_cell());
@@ -106,8 +106,8 @@ namespace dualcontact
     SparsityTools::distribute_sparsity_pattern(dsp, space.owned, space.comm, space.relevant);
     matrix.reinit(space.owned, space.owned, dsp, space.comm);
 
-    const QGauss<dim> quadrature(space.fe.degree + 1);
-    FEValues<dim>     fv(space.mapping, space.fe, quadrature, update_gradients | update_JxW_values);
+    const Quadrature<dim> quadrature = space.cell_quadrature(space.fe.degree + 1);
+    FEValues<dim>     fv(*space.mapping, space.fe, quadrature, update_gradients | update_JxW_values);
     std::vector<types::global_dof_index> dofs(space.fe.n_dofs_per_cell());
     FullMatrix<double>                   k;
     for (const auto &cell : space.dof_handler.active_cell_iterators())

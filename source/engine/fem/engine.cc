@@ -37,7 +37,7 @@ namespace dualcontact
       std::string describe() const override
       {
         std::ostringstream s;
-        s << scene.body.model << " (" << dim << "d), Q" << scene.body.fe.degree << ", "
+        s << scene.body.model << " (" << dim << "d), " << fem->element_name() << ", "
           << fem->n_dofs() << " dofs, " << fem->n_points() << " contact nodes";
         return s.str();
       }
@@ -69,18 +69,23 @@ namespace dualcontact
 
       Columns profile(const SurfaceState &state, const ContactConstraint &c) override
       {
-        const auto               &p = fem->surface().points();
+        // The nodes of S_c on the line x2 = 0, or on any mesh (an unstructured
+        // one has few nodes exactly on it) within half their own spacing.
+        const auto               &p    = fem->surface().points();
+        const auto               &area = fem->point_areas();
         std::vector<unsigned int> line;
         for (unsigned k = 0; k < p.size(); ++k)
-          if (dim == 2 || std::abs(p[k][1]) < 1e-8 * (1 + std::abs(p[k][0])))
+          if (dim == 2 || std::abs(p[k][1]) < 1e-8 * (1 + std::abs(p[k][0])) ||
+              std::abs(p[k][1]) < 0.5 * std::sqrt(area[k]))
             line.push_back(k);
         std::sort(line.begin(), line.end(), [&](unsigned a, unsigned b) { return p[a][0] < p[b][0]; });
-        std::vector<double> x, x3, pressure, w, gap, deformed;
+        std::vector<double>  x, x3, pressure, w, gap, deformed;
+        const Vector<double> field = fem->pointwise_pressure(state.pressure());
         for (const unsigned k : line)
           {
             x.push_back(p[k][0]);
             x3.push_back(p[k][2]);
-            pressure.push_back(0. - state.traction(k, 0));
+            pressure.push_back(0. - field[k]);
             w.push_back(state.displacement(k, 0));
             gap.push_back(c.gap[k]);
             deformed.push_back(c.gap[k] - state.displacement(k, 0));
@@ -92,7 +97,8 @@ namespace dualcontact
       void write_fields(const std::string &dir, const SurfaceState &state,
                         const ContactConstraint &c) override
       {
-        fem->write_fields(dir, state.pressure(), c.gap, state.sets.contact_indicator());
+        fem->write_fields(dir, fem->pointwise_pressure(state.pressure()), c.gap,
+                          state.sets.contact_indicator());
       }
       bool fields_on_every_rank() const override { return true; }
 
@@ -101,6 +107,7 @@ namespace dualcontact
         const SolveStatistics &s = fem->statistics();
         summary.add("dimension", long(dim));
         summary.add("degree", long(scene.body.fe.degree));
+        summary.add("elements", fem->element_name());
         summary.add("dofs", long(fem->n_dofs()));
         summary.add("contact_nodes", long(fem->n_points()));
         summary.add("linear_solver", linear_solver_choices.name(scene.body.fe.linear_solver));

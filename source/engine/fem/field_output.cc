@@ -4,7 +4,6 @@
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
-#include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/numerics/data_out.h>
 
@@ -14,16 +13,16 @@ namespace dualcontact
 
   namespace
   {
-    /** The contact fields node by node on a scalar FE_Q space of the same degree. */
+    /** The contact fields node by node on a scalar space of the same element and degree. */
     template <int dim>
     struct ScalarContactFields
     {
       ScalarContactFields(const FemDiscretization<dim> &space, const ContactSurface<dim> &surface,
                           const ContactPointFields &fields)
-        : fe(space.fe.degree)
+        : fe(space.scalar_element())
         , dofs(*space.tria)
       {
-        dofs.distribute_dofs(fe);
+        dofs.distribute_dofs(*fe);
         const IndexSet owned = dofs.locally_owned_dofs();
         IndexSet       relevant;
         DoFTools::extract_locally_relevant_dofs(dofs, relevant);
@@ -34,7 +33,7 @@ namespace dualcontact
         for (auto &v : owned_values)
           v.reinit(owned, space.comm);
         std::vector<types::global_dof_index> vector_dofs(space.fe.n_dofs_per_cell()),
-          scalar_dofs(fe.n_dofs_per_cell());
+          scalar_dofs(fe->n_dofs_per_cell());
         for (const auto &cell : space.dof_handler.active_cell_iterators())
           if (cell->is_locally_owned())
             {
@@ -63,8 +62,8 @@ namespace dualcontact
           }
       }
 
-      FE_Q<dim>                     fe;
-      DoFHandler<dim>               dofs;
+      std::unique_ptr<FiniteElement<dim>> fe;
+      DoFHandler<dim>                     dofs;
       TrilinosWrappers::MPI::Vector ghosted[3]; ///< pressure magnitude, gap, contact set
     };
 
@@ -75,8 +74,8 @@ namespace dualcontact
     {
       const unsigned int          n_cells = space.tria->n_active_cells();
       std::vector<Vector<float>>  fields(dim * (dim + 1) / 2 + 1, Vector<float>(n_cells));
-      const QMidpoint<dim>        midpoint;
-      FEValues<dim>               fv(space.mapping, space.fe, midpoint, update_gradients);
+      const Quadrature<dim>       midpoint = space.cell_quadrature(1);
+      FEValues<dim>               fv(*space.mapping, space.fe, midpoint, update_gradients);
       std::vector<Tensor<2, dim>> grad(1);
       for (const auto &cell : space.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -122,7 +121,7 @@ namespace dualcontact
       for (unsigned j = i; j < dim; ++j)
         data_out.add_data_vector(stresses[k++], "stress_" + std::to_string(i + 1) + std::to_string(j + 1));
     data_out.add_data_vector(subdomain, "subdomain");
-    data_out.build_patches(space.mapping, space.fe.degree);
+    data_out.build_patches(*space.mapping, space.fe.degree);
     // Each rank its piece, rank 0 the record; each file whole or not at all.
     const unsigned    rank  = Utilities::MPI::this_mpi_process(space.comm);
     const std::string piece = "volume_00." + std::to_string(rank) + ".vtu";

@@ -2,6 +2,7 @@
 
 #include <deal.II/distributed/shared_tria.h>
 #include <deal.II/distributed/tria.h>
+#include <deal.II/grid/grid_tools.h>
 
 namespace dualcontact
 {
@@ -36,11 +37,27 @@ namespace dualcontact
     std::unique_ptr<parallel::TriangulationBase<dim>> tria;
     if (shape.imported())
       {
-        // An imported mesh is kept whole on every rank and partitioned by METIS.
+        // An imported mesh is kept whole on every rank and partitioned by
+        // METIS. It is read first into a serial mesh: what it is made of
+        // decides how the distributed one may be smoothed.
+        Triangulation<dim> coarse;
+        shape.make_coarse_mesh(coarse, context);
+        const bool simplex = coarse.all_reference_cells_are_simplex();
+        // deal.II 9.4 refines simplices only all at once (no hanging nodes
+        // on triangles and tetrahedra, nor the smoothing they need): a graded
+        // mesh is gmsh's to make.
+        if (simplex && fe.local_refinements > 0)
+          throw entry_error(context.locate, "Body/Finite element/Local refinements",
+                            "a mesh of " + std::string(dim == 3 ? "tetrahedra" : "triangles") +
+                              " is refined only globally: set it to 0 and grade the mesh in "
+                              "gmsh (a Field towards the contact, doc/gmsh.md)");
         auto shared = std::make_unique<parallel::shared::Triangulation<dim>>(
-          comm, Triangulation<dim>::limit_level_difference_at_vertices,
+          comm,
+          simplex ? Triangulation<dim>::none : Triangulation<dim>::limit_level_difference_at_vertices,
           /*allow_artificial_cells=*/true, parallel::shared::Triangulation<dim>::partition_metis);
-        shape.make_coarse_mesh(*shared, context);
+        const auto [vertices, cells, faces] = GridTools::get_coarse_mesh_description(coarse);
+        shared->create_triangulation(vertices, cells, faces);
+        shape.attach_manifolds(*shared);
         tria = std::move(shared);
       }
     else

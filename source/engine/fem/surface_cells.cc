@@ -38,8 +38,8 @@ namespace dualcontact
               cell->face(f)->get_dof_indices(face_dofs);
               surface_dofs.insert(face_dofs.begin(), face_dofs.end());
             }
-    const QGauss<dim> quadrature(fe.degree + 1);
-    FEValues<dim>     fv(space.mapping, fe, quadrature, update_gradients | update_JxW_values);
+    const Quadrature<dim> quadrature = space.cell_quadrature(fe.degree + 1);
+    FEValues<dim>     fv(*space.mapping, fe, quadrature, update_gradients | update_JxW_values);
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
     for (const auto &cell : space.dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())

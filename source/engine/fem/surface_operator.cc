@@ -46,6 +46,26 @@ namespace dualcontact
     directions = kept;
     contact_surface.restrict_to(keep);
     dual.reset(), primal.reset();
+    if (space.simplex && space.fe.degree > 1)
+      mass = std::make_unique<SurfaceMass<dim>>(space, contact_surface);
+  }
+
+  template <int dim>
+  Vector<double> FemSurfaceOperator<dim>::pointwise_pressure(const Vector<double> &nodal) const
+  {
+    if (!mass)
+      return nodal;
+    Vector<double> forces(nodal);
+    forces.scale(point_areas());
+    return mass->pressure_from_forces(forces);
+  }
+
+  template <int dim>
+  std::string FemSurfaceOperator<dim>::element_name() const
+  {
+    const std::string cells = space.simplex ? (dim == 3 ? "tetrahedra" : "triangles") :
+                                              (dim == 3 ? "hexahedra" : "quadrilaterals");
+    return (space.simplex ? "P" : "Q") + std::to_string(space.fe.degree) + " " + cells;
   }
 
   template <int dim>

@@ -3,17 +3,20 @@
 /**
  * @file
  * @brief What every part of the FEM engine shares: the distributed mesh,
- * the vector-valued FE_Q space on it, its geometry mapping and the index
- * sets of this rank. Built once per run.
+ * the vector-valued Lagrange space on it (FE_Q on hexahedra and
+ * quadrilaterals, FE_SimplexP on tetrahedra and triangles), its geometry
+ * mapping, the matching quadratures, and the index sets of this rank.
+ * Built once per run; the mesh decides the element family.
  */
 
 #include <dualcontact/engine/fem/mesh.h>
 
 #include <deal.II/base/point.h>
+#include <deal.II/base/quadrature.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
-#include <deal.II/fe/mapping_q.h>
+#include <deal.II/fe/mapping.h>
 
 namespace dualcontact
 {
@@ -25,11 +28,19 @@ namespace dualcontact
 
     MPI_Comm                                                  comm;
     std::unique_ptr<dealii::parallel::TriangulationBase<dim>> tria;
+    const bool                                                simplex; ///< tetrahedra or triangles
     dealii::FESystem<dim>                                     fe;
-    dealii::MappingQ<dim>                                     mapping;
+    std::unique_ptr<const dealii::Mapping<dim>>               mapping;
     dealii::DoFHandler<dim>                                   dof_handler;
     dealii::IndexSet                                          owned, relevant;
     const double                                              shear_modulus, poisson_ratio;
+
+    /** @brief One scalar component of the space: FE_Q or FE_SimplexP of the same degree. */
+    std::unique_ptr<dealii::FiniteElement<dim>> scalar_element() const;
+    /** @brief Gauss quadrature with @p n points per direction, for the cells' shape. */
+    dealii::Quadrature<dim> cell_quadrature(unsigned int n) const;
+    /** @brief The same on the cells' faces. */
+    dealii::Quadrature<dim - 1> face_quadrature(unsigned int n) const;
   };
 
   /** @brief A dim-dimensional point or vector as 3D: in 2D the second axis is x3. */

@@ -21,6 +21,7 @@
 #include <dualcontact/engine/fem/constraints.h>
 #include <dualcontact/engine/fem/elastic_solver.h>
 #include <dualcontact/engine/fem/surface_cells.h>
+#include <dualcontact/engine/fem/surface_mass.h>
 #include <dualcontact/engine/surface_operator.h>
 
 namespace dualcontact
@@ -46,6 +47,7 @@ namespace dualcontact
     void                  compliance(const SurfaceField &p, SurfaceField &w) override;
     void                  stiffness(const SurfaceField &w, SurfaceField &p) override;
     const Vector<double> &point_areas() const override { return contact_surface.areas(); }
+    Vector<double>        pointwise_pressure(const Vector<double> &nodal) const override;
 
     /** @brief Volume and surface fields of the last solve as pvtu. */
     void write_fields(const std::string &directory, const Vector<double> &pressure,
@@ -53,6 +55,8 @@ namespace dualcontact
 
     dealii::types::global_dof_index n_dofs() const { return space.dof_handler.n_dofs(); }
     const SolveStatistics          &statistics() const { return stats; }
+    /** @brief "P1 tetrahedra", "Q2 hexahedra", ...: what the body is meshed with. */
+    std::string element_name() const;
 
   private:
     const FiniteElementParameters            &parameters;
@@ -62,6 +66,7 @@ namespace dualcontact
     ContactSurface<dim>                       contact_surface;
     std::vector<dealii::Tensor<1, 3>>         directions;
     std::unique_ptr<SurfaceCells<dim>>        surface_cells;
+    std::unique_ptr<SurfaceMass<dim>>         mass; ///< quadratic simplices only
     std::unique_ptr<ElasticSystem<dim>>       dual, primal;
     dealii::TrilinosWrappers::MPI::Vector     last_solution; ///< ghosted
     SolveStatistics                           stats;

@@ -1,6 +1,10 @@
 #include <dualcontact/engine/fem/body_shape.h>
+#include <dualcontact/engine/fem/mesh_checks.h>
 
 #include <deal.II/grid/grid_in.h>
+
+#include <gmsh.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -24,6 +28,7 @@ namespace dualcontact
         mesh_file   = prm.get("Mesh file");
         contact_tag = prm.get_integer("Contact boundary id");
         fixed_tag   = prm.get_integer("Fixed boundary id");
+        size_factor = prm.get_double("Mesh size factor");
         prm.leave_subsection();
         require(contact_tag != fixed_tag, locate, section + "Fixed boundary id",
                 "must differ from the contact boundary id");
@@ -34,13 +39,20 @@ namespace dualcontact
       {
         prm.enter_subsection("Gmsh");
         prm.declare_entry("Mesh file", "", Patterns::Anything(),
-                          "A gmsh .msh file (format 2 or 4), relative to the scene "
-                          "file's directory unless absolute; physical tags become "
-                          "boundary ids.");
+                          "A gmsh .msh file (format 2 or 4), or a gmsh geometry .geo "
+                          "that gmsh's library meshes at the start of the run; "
+                          "relative to the scene file's directory unless absolute. "
+                          "Physical tags become boundary ids; the mesh is all "
+                          "hexahedra or all tetrahedra (quadrilaterals or triangles "
+                          "in 2d).");
         prm.declare_entry("Contact boundary id", "1", Patterns::Integer(0, 255),
                           "[-] Physical tag of the candidate contact surface S_c.");
         prm.declare_entry("Fixed boundary id", "2", Patterns::Integer(0, 255),
                           "[-] Physical tag of the fixed surface S_u (u = 0).");
+        prm.declare_entry("Mesh size factor", "1", Patterns::Double(1e-3, 1e3),
+                          "[-] For a .geo: gmsh's Mesh.MeshSizeFactor, every element "
+                          "size of the geometry times this (0.5 halves them); the "
+                          "accuracy against cost dial of an imported body.");
         prm.leave_subsection();
       }
 
@@ -51,6 +63,7 @@ namespace dualcontact
     private:
       std::string  mesh_file;
       unsigned int contact_tag, fixed_tag;
+      double       size_factor;
 
       template <int dim>
       void read(Triangulation<dim> &tria, const MeshContext &context) const
@@ -59,10 +72,11 @@ namespace dualcontact
         std::filesystem::path file(mesh_file);
         if (file.is_relative())
           file = std::filesystem::path(context.scene_file).parent_path() / file;
-        std::ifstream in(file);
-        if (!in)
+        if (!std::ifstream(file))
           throw entry_error(context.locate, entry,
                             "cannot open the mesh file '" + file.string() + "'");
+        std::istringstream in(file.extension() == ".geo" ? mesh_geometry<dim>(file, context, size_factor) :
+                                                           text_of(file));
         try
           {
             GridIn<dim> grid_in;
@@ -71,17 +85,29 @@ namespace dualcontact
           }
         catch (const std::exception &e)
           {
+            const std::string why = reason(e);
+            // A mesh without cells of the scene's dimension: the body has no
+            // physical volume, or the file is a mesh of lower dimension.
+            if (why.find("did not find any cells") != std::string::npos ||
+                why.find("not find any") != std::string::npos)
+              throw entry_error(context.locate, entry,
+                                "'" + file.string() + "' has no " + std::to_string(dim) +
+                                  "d cells: give the body a Physical " +
+                                  (dim == 3 ? "Volume" : "Surface") +
+                                  " in gmsh, or set Body/Finite element/Dimension to the mesh's");
             throw entry_error(context.locate, entry,
                               "'" + file.string() + "' is not a readable " + std::to_string(dim) +
-                                "d gmsh mesh (" + reason(e) + ")");
+                                "d gmsh mesh (" + why + ")");
           }
+        check_imported_mesh(tria, file.string(), context.locate, entry);
         const auto ids = tria.get_boundary_ids();
         for (const auto &[name, id] : {std::pair<std::string, unsigned>{"Contact boundary id", contact_tag},
                                        {"Fixed boundary id", fixed_tag}})
           if (std::find(ids.begin(), ids.end(), id) == ids.end())
             throw entry_error(context.locate, section + name,
                               "the mesh '" + file.string() + "' has no boundary with id " +
-                                std::to_string(id));
+                                std::to_string(id) + " (a Physical " +
+                                (dim == 3 ? "Surface" : "Curve") + " with this tag)");
         for (const auto &cell : tria.active_cell_iterators())
           for (const auto &face : cell->face_iterators())
             if (face->at_boundary())
@@ -91,6 +117,58 @@ namespace dualcontact
                                       id == fixed_tag   ? BoundaryId::fixed :
                                                           BoundaryId::free);
               }
+      }
+
+      static std::string text_of(const std::filesystem::path &file)
+      {
+        std::ifstream      in(file);
+        std::ostringstream text;
+        text << in.rdbuf();
+        return text.str();
+      }
+
+      /**
+       * A gmsh geometry meshed by gmsh's library in this process, as the
+       * text of a .msh (format 2.2). Every rank meshes it alike (gmsh is
+       * deterministic on one thread), so every rank has the whole mesh, as
+       * for a .msh file, and a failure is the same error on every rank.
+       */
+      template <int dim>
+      static std::string mesh_geometry(const std::filesystem::path &geo, const MeshContext &context,
+                                       const double size_factor)
+      {
+        const std::filesystem::path msh =
+          std::filesystem::temp_directory_path() /
+          ("dualcontact-" + std::to_string(::getpid()) + "-" + geo.stem().string() + ".msh");
+        std::string error;
+        try
+          {
+            gmsh::initialize(0, nullptr, /*readConfigFiles=*/false);
+            gmsh::option::setNumber("General.Terminal", 0);
+            gmsh::option::setNumber("General.NumThreads", 1);
+            gmsh::open(geo.string());
+            gmsh::option::setNumber("Mesh.MeshSizeFactor", size_factor);
+            gmsh::model::mesh::generate(dim);
+            gmsh::option::setNumber("Mesh.MshFileVersion", 2.2);
+            gmsh::write(msh.string());
+          }
+        catch (...)
+          {
+            gmsh::logger::getLastError(error);
+            if (error.empty())
+              error = "gmsh failed";
+          }
+        if (error.empty())
+          gmsh::logger::getLastError(error);
+        gmsh::finalize();
+        std::string text = error.empty() ? text_of(msh) : "";
+        std::error_code ignored;
+        std::filesystem::remove(msh, ignored);
+        if (!error.empty() || text.empty())
+          throw entry_error(context.locate, section + "Mesh file",
+                            "gmsh could not mesh '" + geo.string() + "': " +
+                              (error.empty() ? "it wrote no mesh" : error));
+        return text;
       }
 
       /** deal.II's message alone, on one line, without its stack trace. */

@@ -69,8 +69,11 @@ namespace dualcontact
               {
                 const bool flat = std::abs(face->center()[dim - 1] - R) < 1e-10 * R;
                 face->set_boundary_id(flat ? BoundaryId::fixed : BoundaryId::contact);
+                // The flat face alone, not its edges: the rim is a great
+                // circle of the sphere and must stay on it, or the flat face
+                // refines into a polygon inside the circle.
                 if (flat)
-                  face->set_all_manifold_ids(numbers::flat_manifold_id);
+                  face->set_manifold_id(numbers::flat_manifold_id);
               }
         attach(tria);
       }

@@ -1,0 +1,18 @@
+#!/usr/bin/python3
+"""check_agreement.py A.json B.json KEY=TOL ...: each KEY of the two
+summaries agrees to the relative tolerance TOL, |a - b| <= TOL |b| (B is the
+reference). Prints every comparison; exits 1 if one fails."""
+import json
+import sys
+
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+bad = 0
+for pair in sys.argv[3:]:
+    key, tolerance = pair.split("=")
+    x, y = a[key], b[key]
+    difference = (x - y) / y
+    ok = abs(difference) <= float(tolerance)
+    bad += not ok
+    print(f"{key}: {x:.6g} against {y:.6g}: {difference:+.2%} (allowed +-{float(tolerance):.1%})"
+          + ("" if ok else "  FAILED"))
+sys.exit(1 if bad else 0)
