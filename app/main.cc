@@ -8,11 +8,41 @@
 #include <dualcontact/base/input_error.h>
 #include <dualcontact/app/run_scene.h>
 #include <dualcontact/base/version.h>
+#include <dualcontact/engine/fem/mesh.h>
 #include <dualcontact/output/files.h>
 
 #include <deal.II/base/mpi.h>
 
+#include <iomanip>
 #include <iostream>
+
+namespace
+{
+  /**
+   * --check: the scene parsed, and a finite body's mesh made (an imported
+   * one read) and checked, its size estimated: what fails before the solve
+   * fails here. Throws an InputError.
+   */
+  void check_scene(const dualcontact::CommandLine &cl, const dualcontact::SceneParameters &scene,
+                   const dualcontact::EntryLocator &locate, MPI_Comm comm)
+  {
+    using namespace dualcontact;
+    const bool root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+    if (scene.body.engine == Engine::finite_element)
+      {
+        const auto            &fe = scene.body.fe;
+        const MeshContext      context{cl.scene_file, locate, fe.symmetry};
+        const BodySizeEstimate e = fe.dimension == 2 ? check_body_mesh<2>(fe, context, comm) :
+                                                       check_body_mesh<3>(fe, context, comm);
+        if (root)
+          std::cout << std::setprecision(3) << "dualcontact: the body: about " << e.cells << " cells, "
+                    << e.dofs << " dofs and " << std::fixed << std::setprecision(0) << e.megabytes
+                    << " MB (estimated)\n";
+      }
+    if (root)
+      std::cout << "dualcontact: " << cl.scene_file << ": the scene is valid\n";
+  }
+} // namespace
 
 int main(int argc, char **argv)
 {
@@ -61,8 +91,7 @@ int main(int argc, char **argv)
         }
       if (cl.check_only)
         {
-          if (root)
-            std::cout << "dualcontact: " << cl.scene_file << ": the scene is valid\n";
+          check_scene(cl, scene, locate, comm);
           return ExitCode::converged;
         }
       return run_scene(cl, scene, prm, locate, comm);

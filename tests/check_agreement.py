@@ -13,6 +13,6 @@ for pair in sys.argv[3:]:
     difference = (x - y) / y
     ok = abs(difference) <= float(tolerance)
     bad += not ok
-    print(f"{key}: {x:.6g} against {y:.6g}: {difference:+.2%} (allowed +-{float(tolerance):.1%})"
+    print(f"{key}: {x:.8g} against {y:.8g}: {difference:+.3g} (allowed +-{float(tolerance):.3g})"
           + ("" if ok else "  FAILED"))
 sys.exit(1 if bad else 0)

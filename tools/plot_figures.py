@@ -4,7 +4,8 @@
   plot_figures.py NORMAL_GAP_DIR [LINEARIZED_DIR] [--to DIR]
 
 NORMAL_GAP_DIR is a run of prm/ball_halfspace.prm (u_N <= delta_N), the
-optional LINEARIZED_DIR one of prm/ball_halfspace_linearized.prm. Writes
+optional LINEARIZED_DIR one of prm/ball_halfspace_linearized.prm; runs of
+finite bodies (FEM, built-in or gmsh) are drawn the same way. Writes
 fig1_convergence.png and fig2_profiles.png from the first, and, given both,
 fig3_pressure_conditions.png and fig4_displacement_conditions.png.
 Pressures are positive magnitudes, u_z points into the body (doc/conventions.md).
@@ -14,6 +15,7 @@ import csv
 import glob
 import os
 import re
+import sys
 
 import matplotlib
 
@@ -22,9 +24,17 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def read_csv(path):
+    """Columns by name; a file with a header only gives empty columns."""
     with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+        reader = csv.DictReader(f)
+        rows = list(reader)
+        names = reader.fieldnames or []
+    return {k: [float(r[k]) for r in rows] for k in names}
+
+
+def normal_displacement(profile):
+    """u_z of the half-space engine, w (along the body's normal) of the FEM."""
+    return profile["u_z"] if "u_z" in profile else profile["w"]
 
 
 def fig1(run, to):
@@ -52,6 +62,8 @@ def fig2(run, to):
         p = read_csv(f)
         ax.plot(p["x"], p["pressure"], label=f"N = {n}")
     final = read_csv(os.path.join(run, "profile_final.csv"))
+    if not final["x"]:
+        sys.exit(f"{run}/profile_final.csv has no points: no profile to draw")
     ax.plot(final["x"], final["pressure"], "k-", lw=2, label="converged")
     if "hertz_pressure" in final:
         ax.plot(final["x"], final["hertz_pressure"], "k:", label="Hertz")
@@ -77,9 +89,10 @@ def fig3_fig4(normal, linearized, to):
     fig.savefig(os.path.join(to, "fig3_pressure_conditions.png"), dpi=120)
 
     fig, ax = plt.subplots(figsize=(6, 4))
-    ax.plot(b["x"], b["u_z"], "k-", label="u_z, Psi + u . grad Psi >= 0")
-    ax.plot(a["x"], a["u_z"], "k--", label="u_z, u_N <= delta_N")
-    ax.plot(b["x"], b["u_x"], "b-", label="u_x, Psi + u . grad Psi >= 0")
+    ax.plot(b["x"], normal_displacement(b), "k-", label="u_z, Psi + u . grad Psi >= 0")
+    ax.plot(a["x"], normal_displacement(a), "k--", label="u_z, u_N <= delta_N")
+    if "u_x" in b:  # the FEM maps the normal component only
+        ax.plot(b["x"], b["u_x"], "b-", label="u_x, Psi + u . grad Psi >= 0")
     ax.set_xlabel("x")
     ax.set_ylabel("surface displacement")
     ax.legend(fontsize=8)

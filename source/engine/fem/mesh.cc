@@ -1,4 +1,5 @@
 #include <dualcontact/engine/fem/mesh.h>
+#include <dualcontact/engine/fem/size_estimate.h>
 
 #include <deal.II/distributed/shared_tria.h>
 #include <deal.II/distributed/tria.h>
@@ -30,28 +31,46 @@ namespace dualcontact
   } // namespace
 
   template <int dim>
+  BodySizeEstimate make_checked_coarse_mesh(Triangulation<dim> &coarse, const FiniteElementParameters &fe,
+                                            const MeshContext &context, MPI_Comm comm)
+  {
+    fe.shape->make_coarse_mesh(coarse, context);
+    // deal.II 9.4 refines simplices only all at once (no hanging nodes on
+    // triangles and tetrahedra, nor the smoothing they need): a graded mesh
+    // is gmsh's to make.
+    if (coarse.all_reference_cells_are_simplex() && fe.local_refinements > 0)
+      throw entry_error(context.locate, "Body/Finite element/Local refinements",
+                        "a mesh of " + std::string(dim == 3 ? "tetrahedra" : "triangles") +
+                          " is refined only globally: set it to 0 and grade the mesh in "
+                          "gmsh (a Field towards the contact, doc/gmsh.md)");
+    const BodySizeEstimate estimate = estimate_body_size(coarse, fe);
+    check_body_size(estimate, context, comm);
+    return estimate;
+  }
+
+  template <int dim>
+  BodySizeEstimate check_body_mesh(const FiniteElementParameters &fe, const MeshContext &context,
+                                   MPI_Comm comm)
+  {
+    Triangulation<dim> coarse;
+    return make_checked_coarse_mesh(coarse, fe, context, comm);
+  }
+
+  template <int dim>
   std::unique_ptr<parallel::TriangulationBase<dim>>
   make_body_mesh(const FiniteElementParameters &fe, const MeshContext &context, MPI_Comm comm)
   {
     const BodyShape &shape = *fe.shape;
+    // The coarse mesh is made serially and checked first, then distributed.
+    Triangulation<dim> coarse;
+    make_checked_coarse_mesh(coarse, fe, context, comm);
     std::unique_ptr<parallel::TriangulationBase<dim>> tria;
     if (shape.imported())
       {
         // An imported mesh is kept whole on every rank and partitioned by
-        // METIS. It is read first into a serial mesh: what it is made of
-        // decides how the distributed one may be smoothed.
-        Triangulation<dim> coarse;
-        shape.make_coarse_mesh(coarse, context);
+        // METIS; what it is made of decides how it may be smoothed.
         const bool simplex = coarse.all_reference_cells_are_simplex();
-        // deal.II 9.4 refines simplices only all at once (no hanging nodes
-        // on triangles and tetrahedra, nor the smoothing they need): a graded
-        // mesh is gmsh's to make.
-        if (simplex && fe.local_refinements > 0)
-          throw entry_error(context.locate, "Body/Finite element/Local refinements",
-                            "a mesh of " + std::string(dim == 3 ? "tetrahedra" : "triangles") +
-                              " is refined only globally: set it to 0 and grade the mesh in "
-                              "gmsh (a Field towards the contact, doc/gmsh.md)");
-        auto shared = std::make_unique<parallel::shared::Triangulation<dim>>(
+        auto       shared  = std::make_unique<parallel::shared::Triangulation<dim>>(
           comm,
           simplex ? Triangulation<dim>::none : Triangulation<dim>::limit_level_difference_at_vertices,
           /*allow_artificial_cells=*/true, parallel::shared::Triangulation<dim>::partition_metis);
@@ -62,9 +81,6 @@ namespace dualcontact
       }
     else
       {
-        // The coarse mesh is made serially, then handed to p4est.
-        Triangulation<dim> coarse;
-        shape.make_coarse_mesh(coarse, context);
         auto distributed = std::make_unique<parallel::distributed::Triangulation<dim>>(
           comm, Triangulation<dim>::limit_level_difference_at_vertices);
         distributed->copy_triangulation(coarse);
@@ -75,6 +91,8 @@ namespace dualcontact
     return tria;
   }
 
+  template BodySizeEstimate check_body_mesh<2>(const FiniteElementParameters &, const MeshContext &, MPI_Comm);
+  template BodySizeEstimate check_body_mesh<3>(const FiniteElementParameters &, const MeshContext &, MPI_Comm);
   template std::unique_ptr<parallel::TriangulationBase<2>>
   make_body_mesh<2>(const FiniteElementParameters &, const MeshContext &, MPI_Comm);
   template std::unique_ptr<parallel::TriangulationBase<3>>

@@ -8,6 +8,7 @@
  */
 
 #include <dualcontact/engine/fem/body_shape.h>
+#include <dualcontact/engine/fem/size_estimate.h>
 
 #include <deal.II/distributed/tria_base.h>
 
@@ -16,6 +17,16 @@
 
 namespace dualcontact
 {
+  /**
+   * @brief The checks make_body_mesh() makes before it refines anything:
+   * the coarse mesh made (an imported one read and checked), the element
+   * family against the refinements asked for, and the size estimate
+   * against the free memory. For --check; throws an InputError.
+   */
+  template <int dim>
+  BodySizeEstimate check_body_mesh(const FiniteElementParameters &fe, const MeshContext &context,
+                                   MPI_Comm communicator);
+
   template <int dim>
   std::unique_ptr<dealii::parallel::TriangulationBase<dim>>
   make_body_mesh(const FiniteElementParameters &fe, const MeshContext &context,

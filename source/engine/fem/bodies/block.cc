@@ -2,7 +2,9 @@
 
 #include <deal.II/grid/grid_generator.h>
 
+#include <algorithm>
 #include <cmath>
+
 
 namespace dualcontact
 {
@@ -26,6 +28,13 @@ namespace dualcontact
         prm.leave_subsection();
         require(W > 0 && H > 0, locate, "Body/Finite element/Block/Width",
                 "block sides must be > 0");
+        // The coarse cells are about H wide, at most 64 to a side (flatter
+        // beyond): a layer thinner than W / 1024 would need cells flatter
+        // than 16 : 1 or millions of them before any refinement.
+        require(W / H <= 1024, locate, "Body/Finite element/Block/Height",
+                "the block is " + std::to_string(long(W / H)) +
+                  " times wider than thick; at most 1024 (a layer that thin on a "
+                  "rigid foundation is best given a smaller Width around the contact)");
       }
 
       static void declare(ParameterHandler &prm)
@@ -54,7 +63,7 @@ namespace dualcontact
                              context.symmetry == Symmetry::quarter;
             lower[d] = cut ? 0. : -W / 2;
             upper[d] = W / 2;
-            cells[d] = std::max(1, int(std::round((upper[d] - lower[d]) / H)));
+            cells[d] = unsigned(std::clamp(std::round((upper[d] - lower[d]) / H), 1., 64.));
           }
         lower[dim - 1] = 0;
         upper[dim - 1] = H;

@@ -1,4 +1,6 @@
+#include <dualcontact/engine/fem/body_pose.h>
 #include <dualcontact/engine/fem/body_shape.h>
+#include <dualcontact/engine/fem/cad_boundary.h>
 #include <dualcontact/engine/fem/mesh_checks.h>
 
 #include <deal.II/grid/grid_in.h>
@@ -29,7 +31,14 @@ namespace dualcontact
         contact_tag = prm.get_integer("Contact boundary id");
         fixed_tag   = prm.get_integer("Fixed boundary id");
         size_factor = prm.get_double("Mesh size factor");
+        pose.parse(prm, locate, section);
+        use_cad = prm.get_bool("CAD manifold");
         prm.leave_subsection();
+        require(!use_cad || pose.identity(), locate, section + "CAD manifold",
+                "the CAD model is not moved with the mesh: give no First contact point "
+                "or Contact direction with it (place the geometry in the .geo instead)");
+        require(!use_cad || std::filesystem::path(mesh_file).extension() == ".geo", locate,
+                section + "CAD manifold", "needs a .geo (its OpenCASCADE model), not a mesh file");
         require(contact_tag != fixed_tag, locate, section + "Fixed boundary id",
                 "must differ from the contact boundary id");
         require(!mesh_file.empty(), locate, section + "Mesh file", "a gmsh body needs a mesh file");
@@ -53,10 +62,19 @@ namespace dualcontact
                           "[-] For a .geo: gmsh's Mesh.MeshSizeFactor, every element "
                           "size of the geometry times this (0.5 halves them); the "
                           "accuracy against cost dial of an imported body.");
+        BodyPose::declare(prm);
+        prm.declare_entry("CAD manifold", "false", Patterns::Bool(),
+                          "For a 3d .geo made with gmsh's OpenCASCADE kernel: the nodes "
+                          "that refinement adds on the boundary go onto the closest "
+                          "point of the CAD surfaces, so curved faces stay curved "
+                          "(and a quadratic geometry mapping follows them).");
         prm.leave_subsection();
       }
 
       bool imported() const override { return true; }
+      void attach_manifolds(Triangulation<2> &t) const override { cad.attach(t); }
+      void attach_manifolds(Triangulation<3> &t) const override { cad.attach(t); }
+      unsigned int mapping_degree(const unsigned int) const override { return use_cad ? 2 : 1; }
       void make_coarse_mesh(Triangulation<2> &t, const MeshContext &c) const override { read(t, c); }
       void make_coarse_mesh(Triangulation<3> &t, const MeshContext &c) const override { read(t, c); }
 
@@ -64,6 +82,9 @@ namespace dualcontact
       std::string  mesh_file;
       unsigned int contact_tag, fixed_tag;
       double       size_factor;
+      BodyPose     pose;
+      bool         use_cad;
+      mutable CadBoundary cad; ///< filled when the .geo is meshed
 
       template <int dim>
       void read(Triangulation<dim> &tria, const MeshContext &context) const
@@ -75,7 +96,7 @@ namespace dualcontact
         if (!std::ifstream(file))
           throw entry_error(context.locate, entry,
                             "cannot open the mesh file '" + file.string() + "'");
-        std::istringstream in(file.extension() == ".geo" ? mesh_geometry<dim>(file, context, size_factor) :
+        std::istringstream in(file.extension() == ".geo" ? mesh_geometry<dim>(file, context) :
                                                            text_of(file));
         try
           {
@@ -100,6 +121,8 @@ namespace dualcontact
                                 "d gmsh mesh (" + why + ")");
           }
         check_imported_mesh(tria, file.string(), context.locate, entry);
+        pose.apply(tria, context.locate);
+        cad.mark_boundary(tria);
         const auto ids = tria.get_boundary_ids();
         for (const auto &[name, id] : {std::pair<std::string, unsigned>{"Contact boundary id", contact_tag},
                                        {"Fixed boundary id", fixed_tag}})
@@ -134,8 +157,7 @@ namespace dualcontact
        * for a .msh file, and a failure is the same error on every rank.
        */
       template <int dim>
-      static std::string mesh_geometry(const std::filesystem::path &geo, const MeshContext &context,
-                                       const double size_factor)
+      std::string mesh_geometry(const std::filesystem::path &geo, const MeshContext &context) const
       {
         const std::filesystem::path msh =
           std::filesystem::temp_directory_path() /
@@ -151,6 +173,14 @@ namespace dualcontact
             gmsh::model::mesh::generate(dim);
             gmsh::option::setNumber("Mesh.MshFileVersion", 2.2);
             gmsh::write(msh.string());
+            if (use_cad && dim == 3)
+              cad = CadBoundary::from_open_gmsh_model(msh.string() + ".step");
+          }
+        catch (const std::runtime_error &e)
+          {
+            gmsh::logger::getLastError(error);
+            if (error.empty())
+              error = e.what();
           }
         catch (...)
           {

@@ -5,7 +5,9 @@
 //    or better (curved Q2 mapping);
 //  - a gmsh geometry meshed into tetrahedra (P1 and P2): the lumped areas of
 //    S_c add up to the face's area (9), every node's area is positive (the
-//    HRZ lumping of quadratic triangles), and stiffness(compliance(p)) = p.
+//    HRZ lumping of quadratic triangles), and stiffness(compliance(p)) = p;
+//  - a curved surface of a .geo stays on its CAD model under refinement
+//    (CAD manifold), and does not without it.
 
 #include <dualcontact/engine/fem/surface_operator.h>
 #include <dualcontact/parameters/scene.h>
@@ -137,6 +139,46 @@ namespace
     CHECK(diff.l2_norm() < 1e-7 * p.l2_norm());
 
   }
+
+  /**
+   * The largest distance of a boundary vertex from the cylinder's surface
+   * (radius 1, caps z = 0 and z = 1) after @p refinements global levels.
+   */
+  double distance_from_cylinder(const bool cad, const unsigned refinements)
+  {
+    const SceneParameters scene =
+      scene_with({{"Body/Model", "gmsh"},
+                  {"Body/Finite element/Global refinements", std::to_string(refinements)},
+                  {"Body/Finite element/Local refinements", "0"},
+                  {"Body/Finite element/Gmsh/Mesh file", "cylinder_cad.geo"},
+                  {"Body/Finite element/Gmsh/CAD manifold", cad ? "true" : "false"}});
+    const std::string here = DUALCONTACT_SOURCE_DIR "/tests/unit/engine/fem/scene.prm";
+    const auto        tria =
+      make_body_mesh<3>(scene.body.fe, MeshContext{here, locate, Symmetry::none}, MPI_COMM_WORLD);
+    double worst = 0;
+    for (const auto &cell : tria->active_cell_iterators())
+      for (const unsigned f : cell->face_indices())
+        if (cell->face(f)->at_boundary())
+          for (const unsigned v : cell->face(f)->vertex_indices())
+            {
+              const Point<3> x = cell->face(f)->vertex(v);
+              const double   r = std::hypot(x[0], x[1]);
+              worst = std::max(worst, std::min({std::abs(r - 1), std::abs(x[2]), std::abs(x[2] - 1)}));
+            }
+    return worst;
+  }
+
+  void check_cad_manifold()
+  {
+    for (unsigned r = 1; r <= 2; ++r)
+      {
+        const double with = distance_from_cylinder(true, r), without = distance_from_cylinder(false, r);
+        std::cout << "cylinder from a .geo, " << r << " global refinements: boundary vertices "
+                  << with << " (CAD manifold) and " << without << " (none) off the surface" << std::endl;
+        CHECK(with < 1e-6);
+        CHECK(without > 1e-3);
+      }
+  }
 } // namespace
 
 int main(int argc, char **argv)
@@ -145,5 +187,6 @@ int main(int argc, char **argv)
   check_hemisphere();
   check_tetrahedra(1);
   check_tetrahedra(2);
+  check_cad_manifold();
   return test::finish();
 }
