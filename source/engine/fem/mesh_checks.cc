@@ -86,7 +86,7 @@ namespace dualcontact
     const bool simplex = tria.all_reference_cells_are_simplex();
     if (!simplex && !tria.all_reference_cells_are_hyper_cube())
       throw entry_error(locate, entry,
-                        mesh + " mixes element types; it must be all " +
+                        mesh + " has prisms, pyramids or a mix of element types; it must be all " +
                           (dim == 3 ? "tetrahedra or all hexahedra" : "triangles or all quadrilaterals") +
                           " (gmsh: Mesh.RecombineAll = 1 for hexahedra, 0 for tetrahedra)");
 
