@@ -41,8 +41,8 @@ namespace dualcontact
         {
           const unsigned m  = node.component;
           const double   cm = component_3d<dim>((*directions)[k], m);
-          if (std::abs(cm) < 0.2)
-            throw std::runtime_error("contact direction nearly tangential to the body at a node");
+          // The engine refuses such directions first (with the node's place).
+          Assert(std::abs(cm) >= 0.2, ExcMessage("contact direction nearly tangential to the body"));
           c.add_line(node.dofs[m]);
           for (unsigned j = 0; j < dim; ++j)
             if (j != m)

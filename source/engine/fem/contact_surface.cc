@@ -121,16 +121,6 @@ namespace dualcontact
       return node;
     }
 
-    /** The component the constraint solves for: the largest of the normal. */
-    template <int dim>
-    unsigned int dominant_component(const Tensor<1, 3> &n)
-    {
-      unsigned int m = 0;
-      for (unsigned d = 1; d < dim; ++d)
-        if (std::abs(component_3d<dim>(n, d)) > std::abs(component_3d<dim>(n, m)))
-          m = d;
-      return m;
-    }
   } // namespace
 
   template <int dim>

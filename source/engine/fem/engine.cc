@@ -17,6 +17,7 @@ namespace dualcontact
         : scene(context.scene)
         , stamp(context.stamp)
         , timer(context.timer)
+        , locate(context.locate)
         , fem(make_body(context))
       {
         // The greatest possible contact zone: the part of S_c the stamp can
@@ -46,6 +47,7 @@ namespace dualcontact
       ContactConstraint constraint_at(const double depth) override
       {
         ContactConstraint c = constraint_for(depth);
+        check_directions(c.direction);
         fem->set_directions(c.direction);
         return c;
       }
@@ -135,6 +137,7 @@ namespace dualcontact
       const SceneParameters                    &scene;
       const Stamp                              &stamp;
       dealii::TimerOutput                      &timer;
+      const EntryLocator                        locate;
       std::unique_ptr<FemSurfaceOperator<dim>> fem;
       double                                    symmetry = 1;
 
@@ -149,6 +152,24 @@ namespace dualcontact
       }
 
       static double lateral_distance(const Point<3> &x) { return std::hypot(x[0], x[1]); }
+
+      /** Every rank has every node: the same refusal everywhere. */
+      void check_directions(const std::vector<Tensor<1, 3>> &directions) const
+      {
+        const auto &s = fem->surface();
+        for (unsigned k = 0; k < directions.size(); ++k)
+          if (!solvable_direction<dim>(s.normals()[k], directions[k]))
+            {
+              std::ostringstream m;
+              m.precision(3);
+              m << "at the contact node (" << s.points()[k][0] << ", " << s.points()[k][1] << ", "
+                << s.points()[k][2] << ") the contact direction (" << directions[k]
+                << ") is too oblique to the body's surface there (normal " << s.normals()[k]
+                << ") to be prescribed: a smaller gap leaves such nodes out of S_c, or use "
+                   "Contact/Non-penetration condition = normal gap";
+              throw entry_error(locate, "Body/Finite element/Contact zone gap", m.str());
+            }
+      }
 
       ContactConstraint constraint_for(const double depth) const
       {

@@ -16,11 +16,38 @@
 #include <deal.II/lac/vector.h>
 
 #include <array>
+#include <cmath>
 #include <map>
 #include <vector>
 
 namespace dualcontact
 {
+  /**
+   * @brief The displacement component a contact node's constraint c . u = w
+   * is solved for: the largest component of the node's normal @p n.
+   */
+  template <int dim>
+  unsigned int dominant_component(const dealii::Tensor<1, 3> &n)
+  {
+    unsigned int m = 0;
+    for (unsigned d = 1; d < dim; ++d)
+      if (std::abs(component_3d<dim>(n, d)) > std::abs(component_3d<dim>(n, m)))
+        m = d;
+    return m;
+  }
+
+  /**
+   * @brief Whether c . u = w can be solved for that component: not when the
+   * direction @p c is nearly tangential to the body (|c_m| < 0.2, within
+   * about 12 degrees of the surface), where the constraint would amplify
+   * the prescribed value five times or more.
+   */
+  template <int dim>
+  bool solvable_direction(const dealii::Tensor<1, 3> &normal, const dealii::Tensor<1, 3> &c)
+  {
+    return std::abs(component_3d<dim>(c, dominant_component<dim>(normal))) >= 0.2;
+  }
+
   template <int dim>
   class ContactSurface
   {
