@@ -10,7 +10,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <optional>
+#include <regex>
+#include <sstream>
 
 namespace dualcontact
 {
@@ -39,6 +42,9 @@ namespace dualcontact
                                          locate("Output/Directory") + ": entry 'Output/Directory'" :
                                          cl.scene_file;
             prepare_output_directory(dir, origin);
+            if (const unsigned n = remove_earlier_results(dir))
+              std::cout << "dualcontact: removed " << n << " result file(s) of an earlier run from "
+                        << dir << "/" << std::endl;
           }
         catch (const InputError &e)
           {
@@ -48,6 +54,27 @@ namespace dualcontact
       if (!problem.empty())
         throw InputError(problem);
       return dir;
+    }
+
+    /**
+     * The parameters as printed, with a relative mesh file made absolute:
+     * it was relative to the scene's folder, and parameters.prm lives in the
+     * output directory, so that it reruns as it stands.
+     */
+    std::string with_absolute_paths(const std::string &printed, const std::string &scene_file)
+    {
+      static const std::regex mesh_file(R"(^(\s*set Mesh file\s*=\s*)(\S.*?)\s*$)");
+      const auto              folder = std::filesystem::absolute(scene_file).parent_path();
+      std::istringstream      in(printed);
+      std::ostringstream      out;
+      std::smatch             m;
+      for (std::string line; std::getline(in, line);)
+        {
+          if (std::regex_match(line, m, mesh_file) && std::filesystem::path(m[2].str()).is_relative())
+            line = m[1].str() + (folder / m[2].str()).lexically_normal().string();
+          out << line << '\n';
+        }
+      return out.str();
     }
 
     /**
@@ -164,9 +191,15 @@ namespace dualcontact
     if (root)
       try
         {
+          std::ostringstream parameters;
+          prm.print_parameters(parameters, ParameterHandler::ShortPRM);
           write_file_atomically(dir + "/parameters.prm", [&](std::ostream &o) {
-            prm.print_parameters(o, ParameterHandler::ShortPRM);
+            o << with_absolute_paths(parameters.str(), cl.scene_file);
           });
+          // The input as given, byte for byte, beside the full record.
+          const auto extension = std::filesystem::path(cl.scene_file).extension().string();
+          write_file_atomically(dir + "/input" + (extension == ".json" ? ".json" : ".prm"),
+                                [&](std::ostream &o) { o << std::ifstream(cl.scene_file).rdbuf(); });
         }
       catch (const OutputError &e)
         {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <regex>
 #include <csignal>
 #include <cstring>
 #include <unistd.h>
@@ -82,6 +83,22 @@ namespace dualcontact
                        (error ? " (" + error.message() + ")" : std::string()));
     out.close();
     std::filesystem::remove(probe, error);
+  }
+
+  unsigned int remove_earlier_results(const std::string &directory)
+  {
+    static const std::regex ours(
+      "(history\\.csv|log\\.txt|parameters\\.prm|input\\.(prm|json)|summary\\.json|"
+      "profile_(final|across|iteration_[0-9]+)\\.csv|surface(_points\\.csv|\\.vtu)|"
+      "volume_[0-9]+(\\.[0-9]+\\.vtu|\\.pvtu))");
+    unsigned int    removed = 0;
+    std::error_code error;
+    for (const auto &entry : std::filesystem::directory_iterator(directory, error))
+      if (entry.is_regular_file(error) &&
+          std::regex_match(entry.path().filename().string(), ours) &&
+          std::filesystem::remove(entry.path(), error))
+        ++removed;
+    return removed;
   }
 
   void write_csv(const std::string &path, const Columns &columns)

@@ -42,6 +42,14 @@ namespace dualcontact
    */
   void prepare_output_directory(const std::string &directory, const std::string &origin);
 
+  /**
+   * @brief Removes from @p directory the files an earlier run of dualcontact
+   * wrote there (by their names: history.csv, profile_iteration_0020.csv,
+   * volume_00.3.vtu, ...), so that none of them passes for this run's; any
+   * other file is left alone. Returns how many were removed.
+   */
+  unsigned int remove_earlier_results(const std::string &directory);
+
   /** @brief Named columns of equal length, written as CSV. */
   using Columns = std::vector<std::pair<std::string, std::vector<double>>>;
   void write_csv(const std::string &path, const Columns &columns);
