@@ -235,7 +235,9 @@ namespace dualcontact
     if (!root)
       return;
     progress.update(rec);
-    history->write(rec, outcome.load_steps, outcome.depth, 0. - engine.at_centre(state.pressure()));
+    // The centre pressure as summary.json reports it: the pressure field's value.
+    const double centre = engine.at_centre(engine.body().pointwise_pressure(state.pressure()));
+    history->write(rec, outcome.load_steps, outcome.depth, 0. - centre);
     if (profile)
       {
         std::ostringstream name;
