@@ -1,7 +1,12 @@
 #include <dualcontact/parameters/command_line.h>
 #include <dualcontact/base/input_error.h>
+#include <dualcontact/parameters/json_scene.h>
+
+#include <deal.II/base/exceptions.h>
 
 #include <filesystem>
+#include <map>
+#include <regex>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -132,6 +137,50 @@ namespace dualcontact
         }
       return paths;
     }
+
+    /** The allowed values from deal.II's "does not match the given pattern <...>" message. */
+    std::string pattern_in(const std::exception &error)
+    {
+      std::string message = error.what();
+      if (const auto *base = dynamic_cast<const dealii::ExceptionBase *>(&error))
+        {
+          std::ostringstream info;
+          base->print_info(info);
+          message = info.str();
+        }
+      std::smatch m;
+      if (std::regex_search(message, m, std::regex(R"(pattern <([^\n]*)>)")))
+        return "; expected " + m[1].str();
+      return " (see --print-parameters)";
+    }
+
+    /**
+     * Set the entry @p path of @p prm to @p value, given at @p where (a
+     * "file:line" or the --set option): an unknown entry or a value its
+     * pattern refuses is an InputError naming both.
+     */
+    void set_entry(ParameterHandler &prm, const std::set<std::string> &known,
+                   const std::string &path, const std::string &value, const std::string &where)
+    {
+      if (!known.count(path))
+        throw InputError(where + ": entry '" + path + "' is unknown (see --print-parameters)");
+      const auto [sections, entry] = split_path(path);
+      for (const auto &s : sections)
+        prm.enter_subsection(s);
+      try
+        {
+          prm.set(entry, value);
+        }
+      catch (const std::exception &e)
+        {
+          for (std::size_t i = 0; i < sections.size(); ++i)
+            prm.leave_subsection();
+          throw InputError(where + ": entry '" + path + "': value '" + value + "' is not allowed" +
+                           pattern_in(e));
+        }
+      for (std::size_t i = 0; i < sections.size(); ++i)
+        prm.leave_subsection();
+    }
   } // namespace
 
   EntryLocator read_scene(const CommandLine &cl, ParameterHandler &prm,
@@ -156,47 +205,48 @@ namespace dualcontact
         throw InputError(cl.scene_file + ": the scene file is empty (it sets no entry; "
                                          "an all-default scene still needs one 'set' line)");
     }
-    try
+    // A JSON scene is read entry by entry, so that each mistake names its
+    // line; a prm scene by deal.II, whose messages do.
+    std::map<std::string, std::string> json_lines;
+    if (is_json_scene(cl.scene_file))
       {
-        prm.parse_input(cl.scene_file, "", /*skip_undefined=*/false,
-                        /*assert_mandatory_entries_are_found=*/false);
+        const std::set<std::string> known = declared_entry_paths(prm);
+        const std::vector<JsonEntry> entries = read_json_entries(cl.scene_file);
+        if (entries.empty())
+          throw InputError(cl.scene_file + ": the scene file is empty (it sets no entry; "
+                                           "an all-default scene still needs one entry)");
+        for (const JsonEntry &e : entries)
+          {
+            const std::string where = cl.scene_file + ":" + std::to_string(e.line);
+            set_entry(prm, known, e.path, e.value, where);
+            json_lines[e.path] = where;
+          }
       }
-    catch (const std::exception &e)
-      {
-        throw InputError(describe_parse_error(cl.scene_file, e));
-      }
+    else
+      try
+        {
+          prm.parse_input(cl.scene_file, "", /*skip_undefined=*/false,
+                          /*assert_mandatory_entries_are_found=*/false);
+        }
+      catch (const std::exception &e)
+        {
+          throw InputError(describe_parse_error(cl.scene_file, e));
+        }
 
     const std::set<std::string> known = declared_entry_paths(prm);
     std::set<std::string>       overridden;
     for (const auto &[path, value] : cl.overrides)
       {
-        const std::string where = "--set '" + path + "=" + value + "'";
-        if (!known.count(path))
-          throw InputError(where + ": entry '" + path +
-                           "' is unknown (see --print-parameters)");
-        const auto [sections, entry] = split_path(path);
-        for (const auto &s : sections)
-          prm.enter_subsection(s);
-        try
-          {
-            prm.set(entry, value);
-          }
-        catch (const std::exception &)
-          {
-            for (std::size_t i = 0; i < sections.size(); ++i)
-              prm.leave_subsection();
-            throw InputError(where + ": entry '" + path + "': value '" + value +
-                             "' is not allowed (see --print-parameters)");
-          }
-        for (std::size_t i = 0; i < sections.size(); ++i)
-          prm.leave_subsection();
+        set_entry(prm, known, path, value, "--set '" + path + "=" + value + "'");
         overridden.insert(path);
       }
 
     const std::string  file   = cl.scene_file;
-    const EntryLocator locate = [file, overridden](const std::string &entry) {
+    const EntryLocator locate = [file, overridden, json_lines](const std::string &entry) {
       if (overridden.count(entry))
         return std::string("--set");
+      if (is_json_scene(file))
+        return json_lines.count(entry) ? json_lines.at(entry) : file;
       return locate_entry(file, entry);
     };
     scene.parse(prm, locate);

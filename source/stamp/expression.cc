@@ -3,11 +3,32 @@
 #include <deal.II/base/function_parser.h>
 
 #include <cmath>
+#include <iostream>
+#include <sstream>
 
 namespace dualcontact
 {
   namespace
   {
+    /** " (muparser: Unexpected end of formula at position 5)" from deal.II's diagnosis, or "". */
+    std::string muparser_message(const std::string &diagnosis)
+    {
+      const auto field = [&](const std::string &name) {
+        const auto at = diagnosis.find(name + ":");
+        if (at == std::string::npos)
+          return std::string();
+        const auto open = diagnosis.find('<', at), close = diagnosis.find('>', open);
+        return open == std::string::npos || close == std::string::npos ?
+                 std::string() :
+                 diagnosis.substr(open + 1, close - open - 1);
+      };
+      const std::string message = field("Message"), position = field("Position");
+      if (message.empty())
+        return {};
+      const bool placed = position.empty() || message.find("position") != std::string::npos;
+      return " (muparser: " + message + (placed ? "" : " at position " + position) + ")";
+    }
+
     /** The height given as a muparser expression of x, y (and R). */
     class ExpressionStamp : public Stamp
     {
@@ -18,21 +39,23 @@ namespace dualcontact
       {
         // Errors name their entry first ("Stamp/Profile: ..."), as
         // StampParameters::parse expects of a stamp's constructor.
-        double at_origin = 0;
+        // deal.II prints muparser's diagnosis to std::cerr as five lines
+        // before it throws; catch them, and keep muparser's message for our
+        // one line.
+        double             at_origin = 0;
+        std::ostringstream diagnosis;
+        std::streambuf    *screen = std::cerr.rdbuf(diagnosis.rdbuf());
         try
           {
             f.initialize("x,y", expression, {{"R", radius}});
             at_origin = f.value(Point<2>(0., 0.)); // muparser may parse only now
+            std::cerr.rdbuf(screen);
           }
-        catch (const std::exception &e)
+        catch (const std::exception &)
           {
-            std::string msg = e.what();
-            const auto  pos = msg.find("Parser error");
-            throw InputError("Stamp/Profile: cannot parse '" + expression +
-                             "' as a function of x, y" +
-                             (pos == std::string::npos ?
-                                "" :
-                                " (" + msg.substr(pos, msg.find('\n', pos) - pos) + ")"));
+            std::cerr.rdbuf(screen);
+            throw InputError("Stamp/Profile: cannot parse '" + expression + "' as a function of x, y" +
+                             muparser_message(diagnosis.str()));
           }
         if (!std::isfinite(at_origin))
           throw InputError("Stamp/Profile: is not finite at x = y = 0");
