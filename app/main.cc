@@ -10,6 +10,7 @@
 #include <dualcontact/base/version.h>
 #include <dualcontact/engine/fem/mesh.h>
 #include <dualcontact/output/files.h>
+#include <dualcontact/output/summary_schema.h>
 
 #include <deal.II/base/mpi.h>
 
@@ -67,6 +68,12 @@ int main(int argc, char **argv)
         {
           if (root)
             std::cout << version_line() << "\n";
+          return ExitCode::converged;
+        }
+      if (cl.summary_schema)
+        {
+          if (root)
+            print_summary_schema(std::cout);
           return ExitCode::converged;
         }
       ParameterHandler prm;

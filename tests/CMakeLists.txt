@@ -36,7 +36,8 @@ function(add_run name status)
   cmake_parse_arguments(T "" "EXPECT;FORBID" "COMMAND;FILES;CHECK" ${ARGN})
   # Lists travel to the script joined by "|": ctest does not keep ";".
   string(REPLACE ";" "|" cmd "${T_COMMAND}")
-  set(args -DCOMMAND=${cmd} -DEXPECT_STATUS=${status} -DCLEAN_DIR=${CLI_OUT}/${name})
+  set(args -DCOMMAND=${cmd} -DEXPECT_STATUS=${status} -DCLEAN_DIR=${CLI_OUT}/${name}
+           "-DSCHEMA_CHECK=${PYTHON3}|${CMAKE_CURRENT_SOURCE_DIR}/check_summary_schema.py|--doc|${PROJECT_SOURCE_DIR}/doc/summary.md")
   foreach(key EXPECT FORBID)
     if(T_${key})
       list(APPEND args "-D${key}_REGEX=${T_${key}}")
@@ -117,6 +118,11 @@ foreach(scene ${scene_files})
           FILES ${out}/summary.json ${out}/history.csv)
   set_tests_properties(scene/${name} PROPERTIES FIXTURES_SETUP scene_${name})
 endforeach()
+
+# --- summary.json's document is the program's schema --------------------------
+add_test(NAME doc/summary_schema
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_summary_schema.py
+                 --doc ${PROJECT_SOURCE_DIR}/doc/summary.md --program ${DC})
 
 # --- The layout's limits: no library file over 400 lines, no function over 80
 add_test(NAME style/lengths COMMAND ${PYTHON3} ${PROJECT_SOURCE_DIR}/tools/function_lengths.py)

@@ -4,8 +4,11 @@ summaries agrees to the relative tolerance TOL, |a - b| <= TOL |b| (B is the
 reference). Prints every comparison; exits 1 if one fails."""
 import json
 import sys
+import os
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+import summary_file  # noqa: E402
 
-a, b = (json.load(open(f)) for f in sys.argv[1:3])
+a, b = (summary_file.load(f) for f in sys.argv[1:3])
 bad = 0
 for pair in sys.argv[3:]:
     key, tolerance = pair.split("=")

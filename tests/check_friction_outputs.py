@@ -9,9 +9,11 @@ import csv
 import json
 import os
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+import summary_file  # noqa: E402
 
 out, one_step = sys.argv[1], sys.argv[2]
-s = json.load(open(os.path.join(out, "summary.json")))
+s = summary_file.load(os.path.join(out, "summary.json"))
 bad = []
 for key in ["tangential_force_x", "stick_area", "slip_area", "stick_radius",
             "cattaneo_mindlin_stick_radius", "friction_coefficient", "tangential_force_ratio"]:
@@ -25,7 +27,7 @@ if not bad:
         bad.append("stick radius more than a cell from Cattaneo-Mindlin's")
     if s["load_steps"] != 4:
         bad.append(f"load_steps {s['load_steps']}, expected 1 normal + 3 tangential")
-    reference = json.load(open(one_step))
+    reference = summary_file.load(one_step)
     for key in ["tangential_force_x", "total_force", "stick_area"]:
         if abs(s[key] / reference[key] - 1) > 0.01:
             bad.append(f"{key}: {s[key]} in steps against {reference[key]} in one")

@@ -5,9 +5,11 @@ import csv
 import json
 import os
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+import summary_file  # noqa: E402
 
 d = sys.argv[1]
-s = json.load(open(os.path.join(d, "summary.json")))
+s = summary_file.load(os.path.join(d, "summary.json"))
 required = ["engine", "algorithm", "converged", "stop_reason", "iterations",
             "total_force", "max_pressure", "contact_area", "hertz_total_force",
             "hertz_max_pressure", "hertz_contact_radius"]

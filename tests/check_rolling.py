@@ -14,10 +14,13 @@ import csv
 import json
 import math
 import sys
+import os
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+import summary_file  # noqa: E402
 
 
 def summary(d):
-    return json.load(open(f"{d}/summary.json"))
+    return summary_file.load(f"{d}/summary.json")
 
 
 def kalker_error(d, component):

@@ -1,15 +1,18 @@
 #!/usr/bin/python3
 """Checks of what a run records (tests/cli/run_record.prm, grid_edge_warning.prm).
 
-  check_summary_fields.py DIR [keys=a,b] [no-warnings] [warning=TEXT]
+  check_summary_fields.py DIR [keys=a,b] [no-warnings] [warning=TEXT] [warning-code=CODE]
       [log-starts=TEXT] [profile-has=a,b] [profile-lacks=a,b]
       [vtu-has=a,b] [vtu-lacks=a,b]
 """
 import json
 import sys
+import os
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+import summary_file  # noqa: E402
 
 d = sys.argv[1]
-summary = json.load(open(f"{d}/summary.json"))
+summary = summary_file.load(f"{d}/summary.json")
 header = open(f"{d}/profile_final.csv").readline().strip().split(",")
 bad = []
 for arg in sys.argv[2:]:
@@ -21,8 +24,11 @@ for arg in sys.argv[2:]:
         if summary.get("warnings") != []:
             bad.append(f"warnings {summary.get('warnings')!r}, expected []")
     elif what == "warning":
-        if not any(value in w for w in summary.get("warnings", [])):
+        if not any(value in w for w in summary_file.warning_messages(summary)):
             bad.append(f"no warning mentions {value!r}: {summary.get('warnings')!r}")
+    elif what == "warning-code":
+        if value not in [w.get("code") for w in summary.get("warnings", [])]:
+            bad.append(f"no warning has the code {value!r}: {summary.get('warnings')!r}")
     elif what == "log-starts":
         if not open(f"{d}/log.txt").read().startswith(value):
             bad.append(f"log.txt does not start with {value!r}")

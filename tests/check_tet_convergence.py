@@ -9,9 +9,11 @@ import math
 import os
 import subprocess
 import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+import summary_file  # noqa: E402
 
 program, top, reference, out = sys.argv[1:5]
-f_ref = json.load(open(reference))["total_force"]
+f_ref = summary_file.load(reference)["total_force"]
 errors = []
 for factor in (1, 0.5):
     directory = os.path.join(out, f"size_factor_{factor}")
@@ -23,7 +25,7 @@ for factor in (1, 0.5):
     if run.returncode != 0:
         print(run.stdout + run.stderr)
         sys.exit(f"the run at size factor {factor} failed ({run.returncode})")
-    summary = json.load(open(os.path.join(directory, "summary.json")))
+    summary = summary_file.load(os.path.join(directory, "summary.json"))
     if not summary["converged"]:
         sys.exit(f"the run at size factor {factor} did not converge")
     error = summary["total_force"] / f_ref - 1

@@ -4,6 +4,9 @@ must not depend on the number of MPI ranks, nor on primal against dual)."""
 import argparse
 import json
 import sys
+import os
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+import summary_file  # noqa: E402
 
 parser = argparse.ArgumentParser(description=__doc__)
 parser.add_argument("first")
@@ -20,7 +23,7 @@ if not args.physics_only:
     KEYS.insert(1, "iterations")
 KEYS += [k for k in args.keys.split(",") if k]
 
-a, b = (json.load(open(f)) for f in (args.first, args.second))
+a, b = (summary_file.load(f) for f in (args.first, args.second))
 tolerance = args.tolerance
 bad = []
 for key in KEYS:

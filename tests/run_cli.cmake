@@ -6,8 +6,10 @@
 #   -DFILES="f|g"            files that must exist afterwards
 #   -DCLEAN_DIR=dir          removed before the run
 #   -DCHECK="a|b"            a further command run afterwards, which must exit 0
+#   -DSCHEMA_CHECK="a|b"     run on every summary.json under CLEAN_DIR afterwards:
+#                            each must follow doc/summary.md
 # In the regular expressions "\n" stands for a line break.
-foreach(list_var COMMAND FILES CHECK)
+foreach(list_var COMMAND FILES CHECK SCHEMA_CHECK)
   if(DEFINED ${list_var})
     string(REPLACE "|" ";" ${list_var} "${${list_var}}")
   endif()
@@ -44,5 +46,15 @@ if(DEFINED CHECK)
   message("${check_out}${check_err}")
   if(NOT check_status EQUAL 0)
     message(FATAL_ERROR "check '${CHECK}' failed")
+  endif()
+endif()
+if(DEFINED SCHEMA_CHECK AND DEFINED CLEAN_DIR)
+  file(GLOB_RECURSE summaries "${CLEAN_DIR}/summary.json" "${CLEAN_DIR}/*/summary.json")
+  if(summaries)
+    execute_process(COMMAND ${SCHEMA_CHECK} ${summaries} RESULT_VARIABLE schema_status
+      OUTPUT_VARIABLE schema_out ERROR_VARIABLE schema_err)
+    if(NOT schema_status EQUAL 0)
+      message(FATAL_ERROR "summary.json does not follow doc/summary.md:\n${schema_out}${schema_err}")
+    endif()
   endif()
 endif()

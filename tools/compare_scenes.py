@@ -18,6 +18,7 @@ import json
 import os
 import subprocess
 import sys
+import summary_file  # noqa: E402
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 KEYS = ["total_force", "max_pressure", "centre_pressure", "contact_area"]
@@ -75,7 +76,7 @@ def compare(first, second, tolerance):
             print(f"{name:36s} missing summary")
             bad += 1
             continue
-        a, b = (json.load(open(p)) for p in paths)
+        a, b = (summary_file.load(p) for p in paths)
         keys = KEYS + [k for k in OPTIONAL_KEYS if k in a and k in b]
         floor = 1e-9 * abs(a["total_force"])
         moved = [f"{k} {a[k]:.10g} -> {b[k]:.10g}" for k in keys

@@ -5,6 +5,7 @@ import json
 import os
 import subprocess
 import tempfile
+import summary_file  # noqa: E402
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -20,8 +21,7 @@ def run(build, scene, settings, ranks=1, profile=False):
     if ranks > 1:
         cmd = ["mpirun", "-np", str(ranks), "--oversubscribe"] + cmd
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-    with open(os.path.join(out, "summary.json")) as f:
-        summary = json.load(f)
+    summary = summary_file.load(os.path.join(out, "summary.json"))
     if not profile:
         return summary
     with open(os.path.join(out, "profile_final.csv")) as f:

@@ -14,8 +14,9 @@ CONTROL = re.compile(r"\b(if|for|while|switch|catch|do)\s*\(.*\)\s*$|\belse\s*$|
 
 
 def strip(text):
-    """Remove comments and string literals, keeping the line structure."""
+    """Remove comments, character and string literals, keeping the line structure."""
     text = re.sub(r"/\*.*?\*/", lambda m: "\n" * m.group(0).count("\n"), text, flags=re.S)
+    text = re.sub(r"'(\\.|[^'\\\n])'", "' '", text)  # char literals: '{', '"'
     text = re.sub(r"//[^\n]*", "", text)
     return re.sub(r'"(\\.|[^"\\\n])*"', '""', text)
 

@@ -22,6 +22,7 @@ import os
 import platform
 import subprocess
 import tempfile
+import summary_file  # noqa: E402
 
 import matplotlib
 
@@ -42,8 +43,7 @@ def run(build, scene, settings, vtu=False):
         cmd += ["--set", f"{key}={value}"]
     cmd.append(scene)
     done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    with open(os.path.join(out, "summary.json")) as f:
-        summary = json.load(f)
+    summary = summary_file.load(os.path.join(out, "summary.json"))
     summary["exit"] = done.returncode
     return summary, out
 

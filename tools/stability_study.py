@@ -19,6 +19,7 @@ import os
 import platform
 import subprocess
 import tempfile
+import summary_file  # noqa: E402
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FRACTIONS = (0.25, 0.5, 0.75, 0.95, 1.05, 1.5, 2.0)
@@ -34,7 +35,7 @@ def run(scene, settings):
     cmd.append(os.path.join(TOP, "prm", scene))
     status = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode
     path = os.path.join(out, "summary.json")
-    return (json.load(open(path)) if os.path.exists(path) else None), status
+    return (summary_file.load(path) if os.path.exists(path) else None), status
 
 
 def step_table(lines):

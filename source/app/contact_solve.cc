@@ -60,8 +60,8 @@ namespace dualcontact
     if (history && history->failed())
       {
         outcome.files_complete = false;
-        outcome.warnings.push_back("history.csv could not be written whole (disk full?): it ends "
-                                   "early, the run went on");
+        outcome.warnings.push_back({"output_incomplete", "history.csv could not be written whole (disk full?): "
+                                                         "it ends early, the run went on"});
       }
     outcome.iterations            = next_iteration > 0 ? next_iteration - 1 : 0;
     outcome.contact_solve_seconds = section_seconds(timer, "contact solve");
@@ -250,7 +250,7 @@ namespace dualcontact
         catch (const OutputError &e)
           {
             outcome.files_complete = false;
-            outcome.warnings.push_back(e.what());
+            outcome.warnings.push_back({"output_incomplete", e.what()});
           }
       }
   }

@@ -123,7 +123,7 @@ namespace dualcontact
           }
         catch (const OutputError &e)
           {
-            summary.warn(e.what());
+            summary.warn("output_incomplete", e.what());
             lines.push_back(std::string("warning: ") + e.what());
             output_complete = false;
           }

@@ -1,7 +1,9 @@
 #include <dualcontact/output/summary.h>
+#include <dualcontact/output/summary_schema.h>
 
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 namespace dualcontact
@@ -33,33 +35,70 @@ namespace dualcontact
           out += c;
       return out + "\"";
     }
+
+    std::string json_value(const Summary::Value &v)
+    {
+      std::ostringstream out;
+      if (const double *d = std::get_if<double>(&v))
+        {
+          if (std::isfinite(*d))
+            out << std::setprecision(10) << *d;
+          else
+            out << "null";
+        }
+      else if (const long *l = std::get_if<long>(&v))
+        out << *l;
+      else if (const bool *b = std::get_if<bool>(&v))
+        out << (*b ? "true" : "false");
+      else
+        out << json_string(std::get<std::string>(v));
+      return out.str();
+    }
   } // namespace
+
+  void Summary::warn(const std::string &code, const std::string &message)
+  {
+    bool known = false;
+    for (const auto &[c, meaning] : summary_warning_codes())
+      known = known || c == code;
+    if (!known)
+      throw std::logic_error("warning code '" + code + "' is not in the summary schema");
+    warning_list.push_back({code, message});
+  }
 
   void Summary::write_json(std::ostream &out) const
   {
-    out << "{\n";
-    for (unsigned int i = 0; i < entries.size(); ++i)
+    // Every key must be in the schema: a new key is documented before it is written.
+    for (const auto &[key, value] : entries)
       {
-        out << "  " << json_string(entries[i].first) << ": ";
-        const Value &v = entries[i].second;
-        if (const double *d = std::get_if<double>(&v))
-          {
-            if (std::isfinite(*d))
-              out << std::setprecision(10) << *d;
-            else
-              out << "null";
-          }
-        else if (const long *l = std::get_if<long>(&v))
-          out << *l;
-        else if (const bool *b = std::get_if<bool>(&v))
-          out << (*b ? "true" : "false");
-        else
-          out << json_string(std::get<std::string>(v));
-        out << ",\n";
+        bool known = false;
+        for (const auto &k : summary_schema())
+          known = known || k.key == key;
+        if (!known)
+          throw std::logic_error("summary key '" + key + "' is not in the summary schema "
+                                 "(source/output/summary_schema.cc)");
+      }
+    out << "{\n";
+    for (const auto &section : summary_sections())
+      {
+        std::vector<std::string> members;
+        for (const auto &k : summary_schema())
+          if (k.section == section.name)
+            for (const auto &[key, value] : entries)
+              if (key == k.key)
+                {
+                  members.push_back("    " + json_string(key) + ": " + json_value(value));
+                  break;
+                }
+        out << "  " << json_string(section.name) << ": {";
+        for (unsigned int i = 0; i < members.size(); ++i)
+          out << (i == 0 ? "\n" : ",\n") << members[i];
+        out << (members.empty() ? "},\n" : "\n  },\n");
       }
     out << "  \"warnings\": [";
     for (unsigned int i = 0; i < warning_list.size(); ++i)
-      out << (i == 0 ? "\n    " : ",\n    ") << json_string(warning_list[i]);
+      out << (i == 0 ? "\n    " : ",\n    ") << "{\"code\": " << json_string(warning_list[i].code)
+          << ", \"message\": " << json_string(warning_list[i].message) << "}";
     out << (warning_list.empty() ? "]\n" : "\n  ]\n") << "}\n";
   }
 

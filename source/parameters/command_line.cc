@@ -30,6 +30,8 @@ namespace dualcontact
            "                               print every entry with its default,\n"
            "                               unit, allowed values and description\n"
            "  --check                      validate the scene and exit\n"
+           "  --summary-schema             print summary.json's keys, sections\n"
+           "                               and units (doc/summary.md)\n"
            "  --version                    the version, git revision, deal.II and\n"
            "                               Trilinos versions\n"
            "  --help                       this text\n"
@@ -56,6 +58,8 @@ namespace dualcontact
           cl.help = true;
         else if (arg == "--version")
           cl.version = true;
+        else if (arg == "--summary-schema")
+          cl.summary_schema = true;
         else if (arg == "--check")
           cl.check_only = true;
         else if (arg == "--output")
@@ -90,7 +94,8 @@ namespace dualcontact
           throw InputError("command line: more than one scene file ('" +
                            cl.scene_file + "', '" + arg + "')");
       }
-    if (cl.scene_file.empty() && !cl.help && !cl.version && cl.print_parameters.empty())
+    if (cl.scene_file.empty() && !cl.help && !cl.version && !cl.summary_schema &&
+        cl.print_parameters.empty())
       throw InputError("command line: no scene file given (see --help)");
     return cl;
   }

@@ -17,8 +17,8 @@ namespace dualcontact
     public:
       std::vector<std::string> execute(const RunContext &context, Summary &summary) override
       {
-        std::vector<std::string> found = context.outcome.warnings;
-        if (const std::string edge = context.engine.edge_warning(context.state.sets); !edge.empty())
+        std::vector<std::pair<std::string, std::string>> found = context.outcome.warnings;
+        if (const auto edge = context.engine.edge_warning(context.state.sets); !edge.second.empty())
           found.push_back(edge);
         const auto  &scene = context.scene;
         const double nu    = scene.material.poisson_ratio;
@@ -28,13 +28,13 @@ namespace dualcontact
             s << "degree-1 elements lock as nu -> 0.5 (here nu = " << nu
               << "; at nu = 0.499 the force came out about twice the half-space answer, "
                  "degree 2 within 13 %): use Body/Finite element/Degree = 2";
-            found.push_back(s.str());
+            found.push_back({"locking_risk", s.str()});
           }
         std::vector<std::string> lines;
-        for (const auto &w : found)
+        for (const auto &[code, message] : found)
           {
-            summary.warn(w);
-            lines.push_back("warning: " + w);
+            summary.warn(code, message);
+            lines.push_back("warning: " + message);
           }
         return lines;
       }

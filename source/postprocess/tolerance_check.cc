@@ -28,7 +28,7 @@ namespace dualcontact
           << " times the pressure's own scale " << scale << " (" << (local ? "max |p|" : "||p||")
           << "): the run may have stopped before the pressure settled; lower it, or set "
              "Solver/Tolerance meaning = relative";
-        summary.warn(w.str());
+        summary.warn("coarse_tolerance", w.str());
         return {"warning: " + w.str()};
       }
     };

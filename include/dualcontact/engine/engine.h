@@ -88,7 +88,7 @@ namespace dualcontact
      * surface, where the answer is cut (empty if not, or if the engine
      * cannot tell).
      */
-    virtual std::string edge_warning(const ContactSets &) const { return {}; }
+    virtual std::pair<std::string, std::string> edge_warning(const ContactSets &) const { return {}; }
 
     /** @brief Engine-specific entries of summary.json. */
     virtual void add_to_summary(Summary &summary) const = 0;

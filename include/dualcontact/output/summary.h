@@ -2,9 +2,11 @@
 
 /**
  * @file
- * @brief summary.json: a flat key-value record, keys in insertion order,
- * and a list "warnings" (always present, maybe empty) of what a user should
- * know before trusting the numbers.
+ * @brief summary.json: the run's record, nested by topic (run, mesh,
+ * solver, solution, reference, timings; the schema and its units are in
+ * summary_schema.h and doc/summary.md), and a list "warnings" (always
+ * present, maybe empty) of what a user should know before trusting the
+ * numbers, each with a machine-readable code.
  */
 
 #include <ostream>
@@ -24,12 +26,17 @@ namespace dualcontact
     double       number(const std::string &key) const { return std::get<double>(get(key)); }
     void         write_json(std::ostream &out) const;
 
-    /** @brief Add @p text to the warnings. */
-    void warn(const std::string &text) { warning_list.push_back(text); }
-    const std::vector<std::string> &warnings() const { return warning_list; }
+    struct Warning
+    {
+      std::string code; ///< one of summary_warning_codes()
+      std::string message;
+    };
+    /** @brief Add a warning; @p code must be one of summary_warning_codes(). */
+    void                        warn(const std::string &code, const std::string &message);
+    const std::vector<Warning> &warnings() const { return warning_list; }
 
   private:
     std::vector<std::pair<std::string, Value>> entries;
-    std::vector<std::string>                   warning_list;
+    std::vector<Warning>                       warning_list;
   };
 } // namespace dualcontact

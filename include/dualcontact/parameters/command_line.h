@@ -25,6 +25,7 @@ namespace dualcontact
     bool        check_only = false;
     bool        help       = false;
     bool        version    = false;
+    bool        summary_schema = false; ///< --summary-schema
     std::string invocation; ///< the whole command line, as typed (for summary.json)
   };
 

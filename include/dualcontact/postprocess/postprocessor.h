@@ -34,7 +34,8 @@ namespace dualcontact
     unsigned int    rolling_steps = 0; ///< rolling steps (cells) marched, over all creepages
     unsigned int    creepage_updates = 0; ///< free rolling: steady states solved for
     double          longitudinal_creepage = 0; ///< xi used (found, for free rolling)
-    std::vector<std::string> warnings; ///< found during the solve (a history that could not be written)
+    /** Found during the solve (a file that could not be written), as {code, message}. */
+    std::vector<std::pair<std::string, std::string>> warnings;
     bool            files_complete = true; ///< false if a file written during the solve (history, profiles) could not be
     std::chrono::steady_clock::time_point started; ///< when the run began
   };

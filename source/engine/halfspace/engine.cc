@@ -135,7 +135,7 @@ namespace dualcontact
         write_surface_vtu(dir + "/surface.vtu", grid, fields);
       }
 
-      std::string edge_warning(const ContactSets &sets) const override
+      std::pair<std::string, std::string> edge_warning(const ContactSets &sets) const override
       {
         const unsigned int m = grid.cells_per_side();
         unsigned int       on_edge = 0;
@@ -149,7 +149,7 @@ namespace dualcontact
         s << "the contact reaches the edge of the half-space grid (" << on_edge
           << " border cells in contact, corners counted twice): the pressure beyond it is "
              "missing and the answer is cut; enlarge Body/Half-space/Grid side length";
-        return s.str();
+        return {"contact_at_grid_edge", s.str()};
       }
 
       void add_to_summary(Summary &summary) const override
