@@ -6,6 +6,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <algorithm>
+#include <set>
 
 namespace dualcontact
 {
@@ -193,6 +194,79 @@ namespace dualcontact
         owned.push_back(index_of.at(key));
       }
     add_ghost_nodes(space, index_of);
+    find_neighbours_and_rim(space, index_of);
+  }
+
+  template <int dim>
+  void ContactSurface<dim>::find_neighbours_and_rim(
+    const FemDiscretization<dim> &space, const std::map<types::global_dof_index, unsigned int> &index_of)
+  {
+    // The keys (first-component dofs) on free or fixed faces of every cell
+    // this rank sees; ghost cells cover all cells around an owned node.
+    const auto                          &fe = space.fe;
+    std::set<types::global_dof_index>    outer;
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    for (const auto &cell : space.dof_handler.active_cell_iterators())
+      if (!cell->is_artificial())
+        for (const unsigned f : cell->face_indices())
+          if (cell->face(f)->at_boundary() && (cell->face(f)->boundary_id() == BoundaryId::free ||
+                                               cell->face(f)->boundary_id() == BoundaryId::fixed))
+            {
+              cell->get_dof_indices(dofs);
+              const std::vector<bool> on_face = dofs_on_face<dim>(cell, f, dofs);
+              for (unsigned i = 0; i < dofs.size(); ++i)
+                if (on_face[i] && fe.system_to_component_index(i).first == 0)
+                  outer.insert(dofs[i]);
+            }
+    // Each owned S_c face as its count of keys, then the keys; and the
+    // keys of S_c that are outer too.
+    std::vector<double> faces, outer_on_surface;
+    for (const auto &cell : space.dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const unsigned f : cell->face_indices())
+          if (on_contact_face<dim>(cell, f))
+            {
+              cell->get_dof_indices(dofs);
+              const std::vector<bool> on_face = dofs_on_face<dim>(cell, f, dofs);
+              std::vector<double>     keys;
+              for (unsigned i = 0; i < dofs.size(); ++i)
+                if (on_face[i] && fe.system_to_component_index(i).first == 0)
+                  {
+                    keys.push_back(double(dofs[i]));
+                    if (outer.count(dofs[i]))
+                      outer_on_surface.push_back(double(dofs[i]));
+                  }
+              faces.push_back(double(keys.size()));
+              faces.insert(faces.end(), keys.begin(), keys.end());
+            }
+    std::set<types::global_dof_index> rim_keys;
+    for (const auto &part : Utilities::MPI::all_gather(comm, outer_on_surface))
+      for (const double key : part)
+        rim_keys.insert(types::global_dof_index(key));
+
+    std::vector<std::set<unsigned int>> near(size());
+    rim.assign(size(), false);
+    for (const auto &part : Utilities::MPI::all_gather(comm, faces))
+      for (std::size_t i = 0; i < part.size(); i += 1 + std::size_t(part[i]))
+        for (std::size_t a = i + 1; a <= i + std::size_t(part[i]); ++a)
+          {
+            const auto ka = index_of.find(types::global_dof_index(part[a]));
+            if (ka == index_of.end())
+              continue;
+            rim[ka->second] = rim[ka->second] || rim_keys.count(ka->first);
+            for (std::size_t b = i + 1; b <= i + std::size_t(part[i]); ++b)
+              {
+                const auto key_b = types::global_dof_index(part[b]);
+                const auto kb    = index_of.find(key_b);
+                if (kb != index_of.end() && kb->second != ka->second)
+                  near[ka->second].insert(kb->second);
+                else if (kb == index_of.end() && rim_keys.count(key_b))
+                  rim[ka->second] = true; // beside a node held on the outer boundary
+              }
+          }
+    neighbours.assign(size(), {});
+    for (unsigned k = 0; k < size(); ++k)
+      neighbours[k].assign(near[k].begin(), near[k].end());
   }
 
   template <int dim>
@@ -241,8 +315,21 @@ namespace dualcontact
     for (const unsigned k : owned)
       if (new_index.count(k))
         kept_owned.push_back(new_index[k]);
+    // A kept node beside one left out is on the new rim.
+    std::vector<std::vector<unsigned int>> kept_neighbours(keep.size());
+    std::vector<bool>                      kept_rim(keep.size());
+    for (unsigned k = 0; k < keep.size(); ++k)
+      {
+        kept_rim[k] = rim[keep[k]];
+        for (const unsigned j : neighbours[keep[k]])
+          if (new_index.count(j))
+            kept_neighbours[k].push_back(new_index[j]);
+          else
+            kept_rim[k] = true;
+      }
     point_list = p, normal_list = n, area_list = a;
     nodes = kept_nodes, owned = kept_owned;
+    neighbours = kept_neighbours, rim = kept_rim;
   }
 
   template <int dim>

@@ -104,6 +104,25 @@ namespace dualcontact
       }
       bool fields_on_every_rank() const override { return true; }
 
+      std::pair<std::string, std::string> edge_warning(const ContactSets &sets) const override
+      {
+        const ContactSurface<dim> &surface = fem->surface();
+        unsigned int               on_rim = 0, rim = 0;
+        for (unsigned int k = 0; k < surface.size(); ++k)
+          if (surface.on_rim(k))
+            {
+              ++rim;
+              on_rim += sets.in_contact(k);
+            }
+        if (on_rim == 0)
+          return {};
+        std::ostringstream s;
+        s << "the contact reaches the edge of the candidate contact surface S_c (" << on_rim << " of its "
+          << rim << " rim nodes in contact): beyond it no contact is possible, so the answer may be "
+             "cut; enlarge Body/Finite element/Contact zone gap, or the body's contact face";
+        return {"contact_at_surface_edge", s.str()};
+      }
+
       void add_to_summary(Summary &summary) const override
       {
         const SolveStatistics &s = fem->statistics();

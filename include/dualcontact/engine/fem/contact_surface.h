@@ -71,6 +71,14 @@ namespace dualcontact
     const std::map<unsigned int, Node>      &relevant_nodes() const { return nodes; }
     const std::vector<unsigned int>         &owned_points() const { return owned; }
 
+    /**
+     * @brief Whether node @p k is on the rim of S_c: on the body's free or
+     * fixed boundary too, next to a node held there, or next to a node
+     * restrict_to() left out. Contact there is cut by the end of S_c.
+     * Symmetry planes are no rim: the body goes on beyond them.
+     */
+    bool on_rim(const unsigned int k) const { return rim[k]; }
+
     /** @brief The surface vector each rank filled at its owned points, summed over ranks. */
     dealii::Vector<double> gather(const dealii::Vector<double> &owned_values) const;
 
@@ -81,6 +89,11 @@ namespace dualcontact
     dealii::Vector<double>            area_list;
     std::map<unsigned int, Node>      nodes;
     std::vector<unsigned int>         owned;
+    std::vector<std::vector<unsigned int>> neighbours; ///< nodes sharing an S_c face, replicated
+    std::vector<bool>                      rim;
+
+    void find_neighbours_and_rim(const FemDiscretization<dim> &space,
+                                 const std::map<dealii::types::global_dof_index, unsigned int> &index_of);
 
     void add_ghost_nodes(const FemDiscretization<dim> &space,
                          const std::map<dealii::types::global_dof_index, unsigned int> &index_of);
