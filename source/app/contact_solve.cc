@@ -232,6 +232,7 @@ namespace dualcontact
     Columns columns;
     if (profile)
       columns = engine.profile(state, constraint);
+    write_iteration_fields(rec.iteration, state);
     if (!root)
       return;
     progress.update(rec);
@@ -240,18 +241,33 @@ namespace dualcontact
     history->write(rec, outcome.load_steps, outcome.depth, 0. - centre);
     if (profile)
       {
-        std::ostringstream name;
-        name << directory << "/profile_iteration_" << std::setw(4) << std::setfill('0')
-             << rec.iteration << ".csv";
         try
           {
-            write_csv(name.str(), columns);
+            write_csv(directory + "/" + iteration_stem("profile", rec.iteration) + ".csv", columns);
           }
         catch (const OutputError &e)
           {
             outcome.files_complete = false;
             outcome.warnings.push_back({"output_incomplete", e.what()});
           }
+      }
+  }
+
+  void ContactSolve::write_iteration_fields(const unsigned int iteration, const SurfaceState &state)
+  {
+    const auto &wanted = scene.output.field_iterations;
+    if (!scene.output.write_vtu || std::find(wanted.begin(), wanted.end(), iteration) == wanted.end() ||
+        !(root || engine.fields_on_every_rank()))
+      return;
+    try
+      {
+        const std::string file = engine.write_fields(directory, state, constraint, iteration);
+        outcome.field_files.emplace_back(iteration, file);
+      }
+    catch (const OutputError &e)
+      {
+        outcome.files_complete = false;
+        outcome.warnings.push_back({"output_incomplete", e.what()});
       }
   }
 } // namespace dualcontact

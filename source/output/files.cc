@@ -1,10 +1,13 @@
 #include <dualcontact/base/input_error.h>
 #include <dualcontact/output/files.h>
 
+#include <deal.II/base/data_out_base.h>
+
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <regex>
+#include <sstream>
 #include <csignal>
 #include <cstring>
 #include <unistd.h>
@@ -90,7 +93,8 @@ namespace dualcontact
     static const std::regex ours(
       "(history\\.csv|log\\.txt|parameters\\.prm|input\\.(prm|json)|summary\\.json|"
       "profile_(final|across|iteration_[0-9]+)\\.csv|surface(_points\\.csv|\\.vtu)|"
-      "volume_[0-9]+(\\.[0-9]+\\.vtu|\\.pvtu))");
+      "surface_iteration_[0-9]+\\.vtu|fields\\.pvd|"
+      "volume_(iteration_)?[0-9]+(\\.[0-9]+\\.vtu|\\.pvtu))");
     unsigned int    removed = 0;
     std::error_code error;
     for (const auto &entry : std::filesystem::directory_iterator(directory, error))
@@ -99,6 +103,18 @@ namespace dualcontact
           std::filesystem::remove(entry.path(), error))
         ++removed;
     return removed;
+  }
+
+  std::string iteration_stem(const std::string &prefix, const unsigned int n)
+  {
+    std::ostringstream name;
+    name << prefix << "_iteration_" << std::setw(4) << std::setfill('0') << n;
+    return name.str();
+  }
+
+  void write_pvd_record(const std::string &path, const std::vector<std::pair<double, std::string>> &files)
+  {
+    write_file_atomically(path, [&](std::ostream &out) { dealii::DataOutBase::write_pvd_record(out, files); });
   }
 
   void write_csv(const std::string &path, const Columns &columns)

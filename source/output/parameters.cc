@@ -15,7 +15,12 @@ namespace dualcontact
                       "[-] Iterations N whose profiles along the diameter are "
                       "written besides the final one (Fig. 2 of the paper).");
     prm.declare_entry("Write VTU", "true", dealii::Patterns::Bool(),
-                      "Write the surface fields as VTU for ParaView.");
+                      "Write the fields as VTU for ParaView (half-space: the surface; "
+                      "FEM: the body), with fields.pvd to step through them.");
+    prm.declare_entry("Field iterations", "", dealii::Patterns::List(dealii::Patterns::Integer(1)),
+                      "[-] Iterations N whose VTU fields are written besides the final "
+                      "ones (surface_iteration_N.vtu or volume_iteration_N.pvtu), all "
+                      "listed in fields.pvd by iteration. Empty: the final fields only.");
     prm.declare_entry("Progress interval", "2", dealii::Patterns::Double(0),
                       "[s] While the iteration runs, a line on the screen at most "
                       "this often: the stopping rule's measure against its "
@@ -34,6 +39,9 @@ namespace dualcontact
     profile_iterations.clear();
     for (const auto &s : dealii::Utilities::split_string_list(prm.get("Profile iterations")))
       profile_iterations.push_back(dealii::Utilities::string_to_int(s));
+    field_iterations.clear();
+    for (const auto &s : dealii::Utilities::split_string_list(prm.get("Field iterations")))
+      field_iterations.push_back(dealii::Utilities::string_to_int(s));
     write_vtu     = prm.get_bool("Write VTU");
     print_timings = prm.get_bool("Print timings");
     progress_interval = prm.get_double("Progress interval");

@@ -76,9 +76,17 @@ namespace dualcontact
       throw std::logic_error("the " + name() + " engine does not roll");
     }
 
-    /** @brief Field files for ParaView (rank 0 or all ranks, as the engine needs). */
-    virtual void write_fields(const std::string &directory, const SurfaceState &state,
-                              const ContactConstraint &constraint) = 0;
+    /**
+     * @brief Field files for ParaView (rank 0 or all ranks, as the engine
+     * needs): the final fields, or with @p iteration > 0 those of that
+     * iterate. Returns the name, within @p directory, of the file ParaView
+     * opens (the .vtu, or the .pvtu record of the pieces), for fields.pvd.
+     * Field names are the same in both engines: pressure, initial_gap,
+     * contact, displacement (a vector where all its components are known).
+     */
+    virtual std::string write_fields(const std::string &directory, const SurfaceState &state,
+                                     const ContactConstraint &constraint,
+                                     unsigned int iteration = 0) = 0;
 
     /** @brief True when every rank writes its piece of the fields. */
     virtual bool fields_on_every_rank() const { return false; }

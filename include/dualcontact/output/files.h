@@ -50,6 +50,16 @@ namespace dualcontact
    */
   unsigned int remove_earlier_results(const std::string &directory);
 
+  /** @brief "profile_iteration_0005": the name of a file of iteration @p n, without extension. */
+  std::string iteration_stem(const std::string &prefix, unsigned int n);
+
+  /**
+   * @brief fields.pvd, the record ParaView opens to step through the field
+   * files written: pairs of (iteration, file name within the directory).
+   */
+  void write_pvd_record(const std::string &path,
+                        const std::vector<std::pair<double, std::string>> &files);
+
   /** @brief Named columns of equal length, written as CSV. */
   using Columns = std::vector<std::pair<std::string, std::vector<double>>>;
   void write_csv(const std::string &path, const Columns &columns);

@@ -16,6 +16,7 @@ namespace dualcontact
   {
     std::string               directory; ///< empty: output/<scene name>
     std::vector<unsigned int> profile_iterations; ///< iterations whose profiles are kept
+    std::vector<unsigned int> field_iterations; ///< iterations whose VTU fields are kept
     bool                      write_vtu;
     bool                      print_timings;
     double                    progress_interval; ///< [s] between progress lines

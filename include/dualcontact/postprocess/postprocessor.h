@@ -36,6 +36,8 @@ namespace dualcontact
     double          longitudinal_creepage = 0; ///< xi used (found, for free rolling)
     /** Found during the solve (a file that could not be written), as {code, message}. */
     std::vector<std::pair<std::string, std::string>> warnings;
+    /** Field files written at iterations (Output/Field iterations): (iteration, file). */
+    std::vector<std::pair<double, std::string>> field_files;
     bool            files_complete = true; ///< false if a file written during the solve (history, profiles) could not be
     std::chrono::steady_clock::time_point started; ///< when the run began
   };

@@ -1,5 +1,6 @@
 #include <dualcontact/engine/engine.h>
 #include <dualcontact/engine/fem/surface_operator.h>
+#include <dualcontact/output/files.h>
 
 #include <algorithm>
 #include <sstream>
@@ -96,11 +97,13 @@ namespace dualcontact
                        {"w", w},   {"initial_gap", gap}, {"deformed_gap", deformed}};
       }
 
-      void write_fields(const std::string &dir, const SurfaceState &state,
-                        const ContactConstraint &c) override
+      std::string write_fields(const std::string &dir, const SurfaceState &state,
+                               const ContactConstraint &c, const unsigned int iteration) override
       {
-        fem->write_fields(dir, fem->pointwise_pressure(state.pressure()), c.gap,
+        const std::string stem = iteration > 0 ? iteration_stem("volume", iteration) : "volume_00";
+        fem->write_fields(dir, stem, fem->pointwise_pressure(state.pressure()), c.gap,
                           state.sets.contact_indicator());
+        return stem + ".pvtu";
       }
       bool fields_on_every_rank() const override { return true; }
 

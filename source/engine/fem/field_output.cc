@@ -98,7 +98,8 @@ namespace dualcontact
   template <int dim>
   void write_volume_fields(const FemDiscretization<dim> &space, const ContactSurface<dim> &surface,
                            const TrilinosWrappers::MPI::Vector &solution,
-                           const ContactPointFields &fields, const std::string &directory)
+                           const ContactPointFields &fields, const std::string &directory,
+                           const std::string &stem)
   {
     const ScalarContactFields<dim> contact(space, surface, fields);
     // Cell data: the stress of Q1 is discontinuous anyway.
@@ -112,9 +113,9 @@ namespace dualcontact
     std::vector<DataComponentInterpretation::DataComponentInterpretation> kinds(
       dim, DataComponentInterpretation::component_is_part_of_vector);
     data_out.add_data_vector(solution, names, DataOut<dim>::type_dof_data, kinds);
-    data_out.add_data_vector(contact.dofs, contact.ghosted[0], "contact_pressure");
+    data_out.add_data_vector(contact.dofs, contact.ghosted[0], "pressure");
     data_out.add_data_vector(contact.dofs, contact.ghosted[1], "initial_gap");
-    data_out.add_data_vector(contact.dofs, contact.ghosted[2], "contact_set");
+    data_out.add_data_vector(contact.dofs, contact.ghosted[2], "contact");
     data_out.add_data_vector(stresses.back(), "von_mises");
     unsigned k = 0;
     for (unsigned i = 0; i < dim; ++i)
@@ -124,22 +125,22 @@ namespace dualcontact
     data_out.build_patches(*space.mapping, space.fe.degree);
     // Each rank its piece, rank 0 the record; each file whole or not at all.
     const unsigned    rank  = Utilities::MPI::this_mpi_process(space.comm);
-    const std::string piece = "volume_00." + std::to_string(rank) + ".vtu";
+    const std::string piece = stem + "." + std::to_string(rank) + ".vtu";
     write_file_atomically(directory + "/" + piece, [&](std::ostream &out) { data_out.write_vtu(out); });
     if (rank == 0)
       {
         std::vector<std::string> pieces;
         for (unsigned r = 0; r < Utilities::MPI::n_mpi_processes(space.comm); ++r)
-          pieces.push_back("volume_00." + std::to_string(r) + ".vtu");
-        write_file_atomically(directory + "/volume_00.pvtu",
+          pieces.push_back(stem + "." + std::to_string(r) + ".vtu");
+        write_file_atomically(directory + "/" + stem + ".pvtu",
                               [&](std::ostream &out) { data_out.write_pvtu_record(out, pieces); });
       }
   }
 
   template void write_volume_fields<2>(const FemDiscretization<2> &, const ContactSurface<2> &,
                                        const TrilinosWrappers::MPI::Vector &,
-                                       const ContactPointFields &, const std::string &);
+                                       const ContactPointFields &, const std::string &, const std::string &);
   template void write_volume_fields<3>(const FemDiscretization<3> &, const ContactSurface<3> &,
                                        const TrilinosWrappers::MPI::Vector &,
-                                       const ContactPointFields &, const std::string &);
+                                       const ContactPointFields &, const std::string &, const std::string &);
 } // namespace dualcontact

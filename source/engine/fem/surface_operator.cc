@@ -162,12 +162,13 @@ namespace dualcontact
   }
 
   template <int dim>
-  void FemSurfaceOperator<dim>::write_fields(const std::string &directory,
+  void FemSurfaceOperator<dim>::write_fields(const std::string &directory, const std::string &stem,
                                              const Vector<double> &pressure,
                                              const Vector<double> &gap,
                                              const Vector<double> &contact) const
   {
-    write_volume_fields(space, contact_surface, last_solution, {pressure, gap, contact}, directory);
+    write_volume_fields(space, contact_surface, last_solution, {pressure, gap, contact}, directory,
+                        stem);
   }
 
   template class FemSurfaceOperator<2>;

@@ -1,5 +1,6 @@
 #include <dualcontact/engine/engine.h>
 #include <dualcontact/engine/halfspace/operator.h>
+#include <dualcontact/output/files.h>
 #include <dualcontact/output/surface_vtu.h>
 
 #include <deal.II/base/mpi.h>
@@ -96,8 +97,8 @@ namespace dualcontact
         return path;
       }
 
-      void write_fields(const std::string &dir, const SurfaceState &state,
-                        const ContactConstraint &c) override
+      std::string write_fields(const std::string &dir, const SurfaceState &state,
+                               const ContactConstraint &c, const unsigned int iteration) override
       {
         const auto     u         = op->displacement(state.traction);
         Vector<double> magnitude = state.pressure();
@@ -105,10 +106,14 @@ namespace dualcontact
           v = 0. - v;
         const Vector<double> contact = state.sets.contact_indicator();
         const Vector<double> deformed = deformed_gap(state, c);
-        std::vector<std::pair<std::string, const Vector<double> *>> fields{{"pressure", &magnitude}};
-        for (unsigned int axis = 0; axis < 3; ++axis)
-          if (u[axis].size() > 0)
-            fields.emplace_back(std::string("u_") + "xyz"[axis], &u[axis]);
+        SurfaceScalarFields fields{{"pressure", &magnitude}};
+        SurfaceVectorFields vectors;
+        // The displacement as a vector where every component is computed
+        // (the whole influence matrix), else its normal component alone.
+        if (u[0].size() > 0 && u[1].size() > 0 && u[2].size() > 0)
+          vectors.push_back({"displacement", {&u[0], &u[1], &u[2]}});
+        else if (u[2].size() > 0)
+          fields.emplace_back("u_z", &u[2]);
         fields.insert(fields.end(), {{"initial_gap", &c.gap},
                                      {"deformed_gap", &deformed},
                                      {"contact", &contact}});
@@ -132,7 +137,9 @@ namespace dualcontact
             slip = {state.rolling_slip.component(1), state.rolling_slip.component(2)};
             fields.insert(fields.end(), {{"slip_t1", &slip[0]}, {"slip_t2", &slip[1]}});
           }
-        write_surface_vtu(dir + "/surface.vtu", grid, fields);
+        const std::string name = (iteration > 0 ? iteration_stem("surface", iteration) : "surface") + ".vtu";
+        write_surface_vtu(dir + "/" + name, grid, fields, vectors);
+        return name;
       }
 
       std::pair<std::string, std::string> edge_warning(const ContactSets &sets) const override

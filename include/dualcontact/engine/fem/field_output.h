@@ -26,5 +26,6 @@ namespace dualcontact
   template <int dim>
   void write_volume_fields(const FemDiscretization<dim> &space, const ContactSurface<dim> &surface,
                            const dealii::TrilinosWrappers::MPI::Vector &solution,
-                           const ContactPointFields &fields, const std::string &directory);
+                           const ContactPointFields &fields, const std::string &directory,
+                           const std::string &stem);
 } // namespace dualcontact

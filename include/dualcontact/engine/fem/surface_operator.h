@@ -49,9 +49,10 @@ namespace dualcontact
     const Vector<double> &point_areas() const override { return contact_surface.areas(); }
     Vector<double>        pointwise_pressure(const Vector<double> &nodal) const override;
 
-    /** @brief Volume and surface fields of the last solve as pvtu. */
-    void write_fields(const std::string &directory, const Vector<double> &pressure,
-                      const Vector<double> &gap, const Vector<double> &contact) const;
+    /** @brief Volume and surface fields of the last solve as @p stem.pvtu and its pieces. */
+    void write_fields(const std::string &directory, const std::string &stem,
+                      const Vector<double> &pressure, const Vector<double> &gap,
+                      const Vector<double> &contact) const;
 
     dealii::types::global_dof_index n_dofs() const { return space.dof_handler.n_dofs(); }
     const SolveStatistics          &statistics() const { return stats; }
