@@ -12,7 +12,7 @@ namespace dualcontact
 {
   ContactSolve::ContactSolve(const SceneParameters &scene, ContactEngine &engine,
                              const Stamp &stamp, const std::string &dir, const bool root,
-                             std::ostream &screen)
+                             std::ostream &screen, const std::optional<Checkpoint> &resume)
     : scene(scene)
     , engine(engine)
     , stamp(stamp)
@@ -26,8 +26,23 @@ namespace dualcontact
   {
     outcome.depth = scene.loading.depth;
     if (root)
-      history = std::make_unique<HistoryWriter>(dir + "/history.csv");
+      history = std::make_unique<HistoryWriter>(dir + "/history.csv", resume ? resume->iteration : 0);
     form->initial_iterate(scene.solver.initial_pressure, x);
+    if (resume)
+      resume_from(*resume);
+  }
+
+  void ContactSolve::resume_from(const Checkpoint &c)
+  {
+    if (c.iterate.n_points() != x.n_points() || c.iterate.n_components() != x.n_components())
+      throw InputError("checkpoint.txt holds " + std::to_string(c.iterate.n_points()) + " points x " +
+                       std::to_string(c.iterate.n_components()) + " components, but this scene has " +
+                       std::to_string(x.n_points()) + " x " + std::to_string(x.n_components()) +
+                       ": it was written for another mesh or contact law");
+    resumed        = c;
+    x              = c.iterate;
+    next_iteration = c.iteration;
+    outcome.depth  = c.depth;
   }
 
   void ContactSolve::run(dealii::TimerOutput &timer)
@@ -38,17 +53,31 @@ namespace dualcontact
         {
           outcome.step = scheme->uses_step() ? scene.solver.step_size : 0.;
           // The step-size estimate solves too: inside, so a failed solve is reported.
-          if (scheme->uses_step() &&
-              scene.solver.step_meaning == StepMeaning::fraction_of_stable_limit)
+          if (resumed)
+            outcome.step = resumed->step_size;
+          else if (scheme->uses_step() &&
+                   scene.solver.step_meaning == StepMeaning::fraction_of_stable_limit)
             outcome.step *= stable_step_limit(*form) * scheme->stable_step_factor();
-          if (scene.loading.mode == LoadingMode::force)
-            solve_for_force();
+          if (!resumed || resumed->stage == SolveStage::normal)
+            {
+              if (scene.loading.mode == LoadingMode::force)
+                solve_for_force();
+              else
+                outcome.result = solve_at_depth(outcome.depth, resumed ? resumed->load_steps : 1).iteration;
+            }
           else
-            outcome.result = solve_at_depth(outcome.depth, 1).iteration;
+            {
+              // Resumed past the normal stage: it converged before the checkpoint.
+              outcome.load_steps       = resumed->load_steps;
+              outcome.result.converged = true;
+            }
           if (scene.loading.has_tangential_shift() && outcome.result.converged)
-            shift_tangentially();
+            shift_tangentially(resumed && resumed->stage == SolveStage::tangential ? resumed->stage_step : 1);
           if (scene.loading.rolling.rolls() && outcome.result.converged)
             roll();
+          // Stopped by the iteration cap: a checkpoint of the last iterate, to go on from.
+          if (!outcome.result.converged && !outcome.result.diverged)
+            write_checkpoint_if_due(next_iteration > 0 ? next_iteration - 1 : 0, true);
         }
       catch (const LinearSolverFailure &e)
         {
@@ -106,7 +135,8 @@ namespace dualcontact
   {
     const auto &loading = scene.loading;
     const auto  control = find_depth_for_force(
-      loading.force, loading.force_tolerance, loading.max_load_steps, loading.depth,
+      loading.force, loading.force_tolerance, loading.max_load_steps,
+      resumed ? resumed->depth : loading.depth,
       [this](const double d, const unsigned int step) { return solve_at_depth(d, step); });
     outcome.result = control.last;
     if (outcome.result.converged && !control.converged)
@@ -117,15 +147,23 @@ namespace dualcontact
   }
 
   // The gap is not moved with the stamp (a small shift, as in Cattaneo-Mindlin).
-  void ContactSolve::shift_tangentially()
+  void ContactSolve::shift_tangentially(const unsigned int first_step)
   {
     const auto        &loading = scene.loading;
     const unsigned int steps   = loading.tangential_steps;
     Tensor<1, 3>       increment;
     increment[0] = loading.tangential_shift[0] / steps;
     increment[1] = loading.tangential_shift[1] / steps;
-    for (unsigned int s = 1; s <= steps && outcome.result.converged; ++s)
+    stage        = SolveStage::tangential;
+    for (unsigned int s = first_step; s <= steps && outcome.result.converged; ++s)
       {
+        stage_step = s;
+        if (auto stored = resumed_target(SolveStage::tangential, s))
+          {
+            form->set_tangential_target(*stored);
+            outcome.result = solve_at_depth(outcome.depth, outcome.load_steps + 1).iteration;
+            continue;
+          }
         SurfaceField target = form->state().displacement;
         for (unsigned int k = 0; k < target.n_points(); ++k)
           {
@@ -148,6 +186,10 @@ namespace dualcontact
   {
     const RollingParameters &parameters = scene.loading.rolling;
     rolling.emplace(parameters, engine.rolling_path(), stamp, scene.stamp.radius, outcome.depth);
+    stage = SolveStage::rolling;
+    const bool resuming = resumed && resumed->stage == SolveStage::rolling;
+    if (resuming && parameters.mode == RollingMode::free)
+      rolling->set_longitudinal_creepage(resumed->creepage);
     if (parameters.mode != RollingMode::free)
       {
         march_to_steady_state();
@@ -164,7 +206,7 @@ namespace dualcontact
                        total_normal_force(form->state().traction, constraint,
                                           engine.body().point_areas(), engine.symmetry_factor());
     const auto found = find_free_rolling_creepage(
-      parameters.longitudinal_creepage, slope, parameters.free_force_tolerance * f_P,
+      resuming ? resumed->creepage : parameters.longitudinal_creepage, slope, parameters.free_force_tolerance * f_P,
       parameters.max_creepage_updates, [this](const double xi) -> std::optional<double> {
         rolling->set_longitudinal_creepage(xi);
         if (!march_to_steady_state())
@@ -193,11 +235,30 @@ namespace dualcontact
         outcome.result = solve_at_depth(outcome.depth, outcome.load_steps + 1).iteration;
         return outcome.result.converged;
       }
-    for (unsigned int step = 1; step <= parameters.max_steps; ++step)
+    // Resumed within a march: from its step, with its target (once; free
+    // rolling's later creepages march from step 1).
+    unsigned int                first = 1;
+    std::optional<SurfaceField> stored;
+    if (resumed && resumed->stage == SolveStage::rolling && resumed->stage_step > 0)
       {
-        const SurfaceField before = form->state().traction;
-        form->set_tangential_target(rolling->target(form->state(), constraint));
+        first                = resumed->stage_step;
+        stored               = resumed_target(SolveStage::rolling, first);
+        resumed->stage_step  = 0;
+      }
+    for (unsigned int step = first; step <= parameters.max_steps; ++step)
+      {
+        stage_step                         = step;
+        const bool         from_checkpoint = step == first && stored;
+        const SurfaceField before          = form->state().traction;
+        form->set_tangential_target(from_checkpoint ? *stored : rolling->target(form->state(), constraint));
         outcome.result = solve_at_depth(outcome.depth, outcome.load_steps + 1).iteration;
+        if (from_checkpoint) // the step before the checkpoint is not known: no steadiness test
+          {
+            ++outcome.rolling_steps;
+            if (!outcome.result.converged)
+              return false;
+            continue;
+          }
         ++outcome.rolling_steps;
         if (!outcome.result.converged)
           return false;
@@ -233,6 +294,7 @@ namespace dualcontact
     if (profile)
       columns = engine.profile(state, constraint);
     write_iteration_fields(rec.iteration, state);
+    write_checkpoint_if_due(rec.iteration, false);
     if (!root)
       return;
     progress.update(rec);
@@ -268,6 +330,46 @@ namespace dualcontact
       {
         outcome.files_complete = false;
         outcome.warnings.push_back({"output_incomplete", e.what()});
+      }
+  }
+
+  std::optional<SurfaceField> ContactSolve::resumed_target(const SolveStage at, const unsigned int step)
+  {
+    if (!resumed || resumed->stage != at || resumed->stage_step != step || !resumed->tangential_target)
+      return {};
+    std::optional<SurfaceField> target = resumed->tangential_target;
+    resumed->tangential_target.reset(); // once: later steps make their own
+    return target;
+  }
+
+  void ContactSolve::write_checkpoint_if_due(const unsigned int iteration, const bool now)
+  {
+    const double interval = scene.output.checkpoint_interval;
+    const auto   clock    = std::chrono::steady_clock::now();
+    if (!root || interval < 0 ||
+        (!now && std::chrono::duration<double>(clock - last_checkpoint).count() < interval))
+      return;
+    last_checkpoint = clock;
+    Checkpoint c;
+    c.stage      = stage;
+    c.stage_step = stage == SolveStage::normal ? 0 : stage_step;
+    c.iteration  = iteration;
+    c.load_steps = outcome.load_steps;
+    c.depth      = outcome.depth;
+    c.step_size  = outcome.step;
+    c.creepage   = rolling ? rolling->longitudinal_creepage() : 0.;
+    c.iterate    = x;
+    if (stage != SolveStage::normal && form->fixed_tangential_target().n_points() > 0)
+      c.tangential_target = form->fixed_tangential_target();
+    try
+      {
+        write_checkpoint(directory + "/" + checkpoint_file_name(), c);
+      }
+    catch (const OutputError &e)
+      {
+        if (outcome.files_complete) // one warning, not one per iteration
+          outcome.warnings.push_back({"output_incomplete", e.what()});
+        outcome.files_complete = false;
       }
   }
 } // namespace dualcontact

@@ -1,3 +1,4 @@
+#include <dualcontact/app/checkpoint.h>
 #include <dualcontact/app/contact_solve.h>
 #include <dualcontact/app/run_scene.h>
 #include <dualcontact/app/screen_log.h>
@@ -42,7 +43,9 @@ namespace dualcontact
                                          locate("Output/Directory") + ": entry 'Output/Directory'" :
                                          cl.scene_file;
             prepare_output_directory(dir, origin);
-            if (const unsigned n = remove_earlier_results(dir))
+            // A resumed run goes on with the files it wrote.
+            const bool fresh = cl.resume_directory.empty();
+            if (const unsigned n = fresh ? remove_earlier_results(dir) : 0)
               std::cout << "dualcontact: removed " << n << " result file(s) of an earlier run from "
                         << dir << "/" << std::endl;
           }
@@ -183,8 +186,13 @@ namespace dualcontact
     dealii::ConditionalOStream out(std::cout, root);
     const std::string          dir = prepare_directory(cl, scene, locate, comm, root);
     std::optional<ScreenLog>   log;
+    // Read before anything is written, so that a run that cannot resume leaves the directory as it was.
+    const bool                resuming = !cl.resume_directory.empty();
+    std::optional<Checkpoint> checkpoint;
+    if (resuming)
+      checkpoint = read_checkpoint(dir + "/" + checkpoint_file_name());
     if (root)
-      log.emplace(dir + "/log.txt");
+      log.emplace(dir + "/log.txt", resuming);
     out << version_line() << ", " << dealii::Utilities::MPI::n_mpi_processes(comm)
         << " MPI rank(s)\n";
     bool output_complete = true;
@@ -196,10 +204,12 @@ namespace dualcontact
           write_file_atomically(dir + "/parameters.prm", [&](std::ostream &o) {
             o << with_absolute_paths(parameters.str(), cl.scene_file);
           });
-          // The input as given, byte for byte, beside the full record.
+          // The input as given, byte for byte, beside the full record (a
+          // resumed run keeps the original's).
           const auto extension = std::filesystem::path(cl.scene_file).extension().string();
-          write_file_atomically(dir + "/input" + (extension == ".json" ? ".json" : ".prm"),
-                                [&](std::ostream &o) { o << std::ifstream(cl.scene_file).rdbuf(); });
+          if (!resuming)
+            write_file_atomically(dir + "/input" + (extension == ".json" ? ".json" : ".prm"),
+                                  [&](std::ostream &o) { o << std::ifstream(cl.scene_file).rdbuf(); });
         }
       catch (const OutputError &e)
         {
@@ -217,8 +227,14 @@ namespace dualcontact
         << " iteration, " << condition_choices.name(scene.contact.condition)
         << " condition, stamp " << scene.stamp.shape << ", depth "
         << format_number(scene.loading.depth) << std::endl;
-    ContactSolve solve(scene, *engine, *stamp, dir, root, std::cout);
+    if (checkpoint)
+      out << "  resuming from " << checkpoint_file_name() << " at iteration " << checkpoint->iteration
+          << ", depth " << format_number(checkpoint->depth) << std::endl;
+    ContactSolve solve(scene, *engine, *stamp, dir, root, std::cout, checkpoint);
     solve.run(timer);
+    // A converged run needs no checkpoint; one left would resume a finished run.
+    if (root && solve.outcome.result.converged)
+      std::filesystem::remove(dir + "/" + checkpoint_file_name());
     solve.outcome.started = started;
 
     const SurfaceState state = solve.final_state();

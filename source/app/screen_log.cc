@@ -2,8 +2,8 @@
 
 namespace dualcontact
 {
-  ScreenLog::ScreenLog(const std::string &path)
-    : file(path)
+  ScreenLog::ScreenLog(const std::string &path, const bool append)
+    : file(path, append ? std::ios::app : std::ios::out)
   {
     if (!file)
       return; // no log is no reason to stop a run; the screen still has it all

@@ -93,7 +93,7 @@ namespace dualcontact
     static const std::regex ours(
       "(history\\.csv|log\\.txt|parameters\\.prm|input\\.(prm|json)|summary\\.json|"
       "profile_(final|across|iteration_[0-9]+)\\.csv|surface(_points\\.csv|\\.vtu)|"
-      "surface_iteration_[0-9]+\\.vtu|fields\\.pvd|"
+      "surface_iteration_[0-9]+\\.vtu|fields\\.pvd|checkpoint\\.txt|"
       "volume_(iteration_)?[0-9]+(\\.[0-9]+\\.vtu|\\.pvtu))");
     unsigned int    removed = 0;
     std::error_code error;

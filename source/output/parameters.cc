@@ -26,6 +26,12 @@ namespace dualcontact
                       "this often: the stopping rule's measure against its "
                       "threshold, the points in contact, the time spent and an "
                       "estimate of the time left. 0: every iteration.");
+    prm.declare_entry("Checkpoint interval", "60", dealii::Patterns::Double(-1),
+                      "[s] While the iteration runs, checkpoint.txt (the surface "
+                      "iterate and where on the load path it is) at most this often, "
+                      "and at the end of a run stopped by the iteration cap; "
+                      "`dualcontact --resume DIR` goes on from it. 0: every "
+                      "iteration; -1: never. A converged run removes it.");
     prm.declare_entry("Print timings", "true", dealii::Patterns::Bool(),
                       "Print wall-clock timings to the screen (off in tests "
                       "whose screen output is compared).");
@@ -45,6 +51,7 @@ namespace dualcontact
     write_vtu     = prm.get_bool("Write VTU");
     print_timings = prm.get_bool("Print timings");
     progress_interval = prm.get_double("Progress interval");
+    checkpoint_interval = prm.get_double("Checkpoint interval");
     prm.leave_subsection();
   }
 } // namespace dualcontact

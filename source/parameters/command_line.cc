@@ -29,6 +29,9 @@ namespace dualcontact
            "  --print-parameters [prm|json]\n"
            "                               print every entry with its default,\n"
            "                               unit, allowed values and description\n"
+           "  --resume DIR                 go on with the interrupted run in DIR from\n"
+           "                               its checkpoint.txt (the scene is\n"
+           "                               DIR/parameters.prm; --set still applies)\n"
            "  --check                      validate the scene and exit\n"
            "  --summary-schema             print summary.json's keys, sections\n"
            "                               and units (doc/summary.md)\n"
@@ -64,6 +67,8 @@ namespace dualcontact
           cl.check_only = true;
         else if (arg == "--output")
           cl.output_directory = next("a directory");
+        else if (arg == "--resume")
+          cl.resume_directory = next("the output directory of the run to resume");
         else if (arg == "--set")
           {
             const std::string assignment = next("\"Subsection/Entry=value\"");
@@ -93,6 +98,21 @@ namespace dualcontact
         else
           throw InputError("command line: more than one scene file ('" +
                            cl.scene_file + "', '" + arg + "')");
+      }
+    if (!cl.resume_directory.empty())
+      {
+        const std::string dir = cl.resume_directory;
+        if (!cl.scene_file.empty())
+          throw InputError("command line: --resume " + dir + " takes its scene from " + dir +
+                           "/parameters.prm; give no scene file ('" + cl.scene_file + "')");
+        if (!cl.output_directory.empty())
+          throw InputError("command line: --resume " + dir + " writes into " + dir +
+                           "; --output cannot be given with it");
+        if (!std::filesystem::is_regular_file(dir + "/parameters.prm"))
+          throw InputError("command line: --resume " + dir + ": " + dir +
+                           "/parameters.prm is missing, so it is no output directory of dualcontact");
+        cl.scene_file       = dir + "/parameters.prm";
+        cl.output_directory = dir;
       }
     if (cl.scene_file.empty() && !cl.help && !cl.version && !cl.summary_schema &&
         cl.print_parameters.empty())

@@ -5,9 +5,11 @@
  * @brief The contact solve of one scene: the form, the scheme and the
  * driver loop, along the load path the scene asks for — at a depth or a
  * force, then sideways in steps (static friction) or rolled to a steady
- * state (loading/rolling.h), with history.csv and progress lines as it goes.
+ * state (loading/rolling.h), with history.csv, progress lines and
+ * checkpoints as it goes; or from a checkpoint on (--resume).
  */
 
+#include <dualcontact/app/checkpoint.h>
 #include <dualcontact/app/progress.h>
 #include <dualcontact/contact/formulation.h>
 #include <dualcontact/engine/engine.h>
@@ -24,8 +26,15 @@ namespace dualcontact
   class ContactSolve
   {
   public:
+    /**
+     * With @p resume, go on from that checkpoint instead of the start: its
+     * iterate, its place on the load path and its step; history.csv keeps
+     * its rows before the checkpoint. InputError if it does not fit this
+     * scene's surface.
+     */
     ContactSolve(const SceneParameters &scene, ContactEngine &engine, const Stamp &stamp,
-                 const std::string &directory, bool root, std::ostream &screen);
+                 const std::string &directory, bool root, std::ostream &screen,
+                 const std::optional<Checkpoint> &resume = {});
 
     /** @brief Solve, catching a failed linear solve into the outcome. */
     void run(dealii::TimerOutput &timer);
@@ -51,12 +60,22 @@ namespace dualcontact
     SurfaceField                       x;
     unsigned int                       next_iteration = 0;
     std::optional<RollingKinematics>   rolling;
+    std::optional<Checkpoint>          resumed; ///< the checkpoint this run goes on from
+    SolveStage                         stage      = SolveStage::normal;
+    unsigned int                       stage_step = 0;
+    std::chrono::steady_clock::time_point last_checkpoint = std::chrono::steady_clock::now();
+
+    /** The stored tangential target if resuming in @p at, step @p step; consumed by the call. */
+    std::optional<SurfaceField> resumed_target(SolveStage at, unsigned int step);
+    /** checkpoint.txt, when Output/Checkpoint interval has passed since the last, or @p now (rank 0). */
+    void write_checkpoint_if_due(unsigned int iteration, bool now);
+    void resume_from(const Checkpoint &checkpoint);
 
     /** One inner iteration at approach @p depth, counted as load step @p step. */
     DepthSolve solve_at_depth(double depth, unsigned int step);
     void       solve_for_force();
     /** The static tangential problem: the stamp moved sideways in steps. */
-    void shift_tangentially();
+    void shift_tangentially(unsigned int first_step);
     /** Rolling to a steady state; for free rolling, at the creepage with F_x = 0. */
     void roll();
     /** March one cell per step until the traction stops changing; false if not. */

@@ -18,8 +18,8 @@ namespace dualcontact
   class ScreenLog
   {
   public:
-    /** Copy std::cout and std::cerr into @p path from now on (rank 0 only). */
-    explicit ScreenLog(const std::string &path);
+    /** Copy std::cout and std::cerr into @p path from now on (rank 0 only); @p append for a resumed run. */
+    explicit ScreenLog(const std::string &path, bool append = false);
     /** The streams print to the screen alone again. */
     ~ScreenLog();
 

@@ -56,6 +56,7 @@ namespace dualcontact
      * step, so that stick means no slip within the step.
      */
     void set_tangential_target(const SurfaceField &target) { tangential_target = target; }
+    const SurfaceField &fixed_tangential_target() const { return tangential_target; }
 
     /**
      * @brief Or a rule that makes the target from the state of each iterate

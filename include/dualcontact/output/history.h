@@ -17,7 +17,11 @@ namespace dualcontact
   class HistoryWriter
   {
   public:
-    explicit HistoryWriter(const std::string &path);
+    /**
+     * A new log at @p path; or, with @p resume_at > 0, the rows of the
+     * existing one up to that iteration, continued (a resumed run).
+     */
+    explicit HistoryWriter(const std::string &path, unsigned int resume_at = 0);
     void write(const IterationRecord &record, unsigned int load_step, double depth,
                double centre_pressure);
 
@@ -26,6 +30,7 @@ namespace dualcontact
 
   private:
     std::ofstream out;
-    bool          broken = false;
+    bool          broken       = false;
+    unsigned int  skip_through = 0; ///< rows up to this iteration are kept from before
   };
 } // namespace dualcontact

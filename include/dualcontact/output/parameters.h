@@ -20,6 +20,7 @@ namespace dualcontact
     bool                      write_vtu;
     bool                      print_timings;
     double                    progress_interval; ///< [s] between progress lines
+    double                    checkpoint_interval; ///< [s] between checkpoints; 0 every iteration, < 0 never
 
 
     static void declare(dealii::ParameterHandler &prm);

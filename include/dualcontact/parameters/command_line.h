@@ -19,6 +19,7 @@ namespace dualcontact
   {
     std::string scene_file;
     std::string output_directory; ///< --output; empty: from the scene
+    std::string resume_directory; ///< --resume DIR: go on from DIR's checkpoint (scene DIR/parameters.prm)
     /** --set "Subsection/Entry=value", in the order given. */
     std::vector<std::pair<std::string, std::string>> overrides;
     std::string print_parameters; ///< "", "prm" or "json"
