@@ -22,12 +22,14 @@ namespace dualcontact
           found.push_back(edge);
         const auto  &scene = context.scene;
         const double nu    = scene.material.poisson_ratio;
-        if (scene.body.engine == Engine::finite_element && scene.body.fe.degree == 1 && nu >= 0.45)
+        if (scene.body.engine == Engine::finite_element && scene.body.fe.degree == 1 &&
+            !scene.body.fe.mean_dilatation && nu >= 0.45)
           {
             std::ostringstream s;
             s << "degree-1 elements lock as nu -> 0.5 (here nu = " << nu
               << "; at nu = 0.499 the force came out about twice the half-space answer, "
-                 "degree 2 within 13 %): use Body/Finite element/Degree = 2";
+                 "degree 2 within 13 %): set Body/Finite element/Volumetric strain = mean "
+                 "dilatation, or Degree = 2";
             found.push_back({"locking_risk", s.str()});
           }
         std::vector<std::string> lines;

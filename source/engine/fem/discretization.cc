@@ -42,6 +42,7 @@ namespace dualcontact
     , dof_handler(*tria)
     , shear_modulus(G)
     , poisson_ratio(nu)
+    , mean_dilatation(parameters.mean_dilatation)
   {
     dof_handler.distribute_dofs(fe);
     owned = dof_handler.locally_owned_dofs();

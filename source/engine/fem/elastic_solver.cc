@@ -114,7 +114,7 @@ namespace dualcontact
       if (cell->is_locally_owned())
         {
           fv.reinit(cell);
-          elastic_cell_matrix(fv, space.shear_modulus, space.poisson_ratio, k);
+          elastic_cell_matrix(fv, space.shear_modulus, space.poisson_ratio, space.mean_dilatation, k);
           cell->get_dof_indices(dofs);
           constraints.distribute_local_to_global(k, dofs, matrix);
         }

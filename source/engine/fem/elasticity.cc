@@ -6,13 +6,14 @@ namespace dualcontact
 
   template <int dim>
   void elastic_cell_matrix(const FEValues<dim> &fv, const double G, const double nu,
-                           FullMatrix<double> &k)
+                           const bool mean_dilatation, FullMatrix<double> &k)
   {
     const unsigned int               n      = fv.dofs_per_cell;
     const double                     lambda = lame_lambda(G, nu);
     const FEValuesExtractors::Vector u(0);
     std::vector<SymmetricTensor<2, dim>> eps(n);
-    std::vector<double>                  div(n);
+    std::vector<double>                  div(n), mean_div(n, 0.);
+    double                               volume = 0;
     k.reinit(n, n);
     for (unsigned int q = 0; q < fv.n_quadrature_points; ++q)
       {
@@ -20,11 +21,18 @@ namespace dualcontact
           {
             eps[i] = fv[u].symmetric_gradient(i, q);
             div[i] = trace(eps[i]);
+            mean_div[i] += div[i] * fv.JxW(q);
           }
+        volume += fv.JxW(q);
+        const double volumetric = mean_dilatation ? 0. : lambda;
         for (unsigned int i = 0; i < n; ++i)
           for (unsigned int j = 0; j < n; ++j)
-            k(i, j) += (lambda * div[i] * div[j] + 2 * G * (eps[i] * eps[j])) * fv.JxW(q);
+            k(i, j) += (volumetric * div[i] * div[j] + 2 * G * (eps[i] * eps[j])) * fv.JxW(q);
       }
+    if (mean_dilatation)
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int j = 0; j < n; ++j)
+          k(i, j) += lambda * mean_div[i] * mean_div[j] / volume;
   }
 
   template <int dim>
@@ -34,8 +42,8 @@ namespace dualcontact
     return 2 * G * eps + lame_lambda(G, nu) * trace(eps) * unit_symmetric_tensor<dim>();
   }
 
-  template void elastic_cell_matrix<2>(const FEValues<2> &, double, double, FullMatrix<double> &);
-  template void elastic_cell_matrix<3>(const FEValues<3> &, double, double, FullMatrix<double> &);
+  template void elastic_cell_matrix<2>(const FEValues<2> &, double, double, bool, FullMatrix<double> &);
+  template void elastic_cell_matrix<3>(const FEValues<3> &, double, double, bool, FullMatrix<double> &);
   template SymmetricTensor<2, 2> stress<2>(const Tensor<2, 2> &, double, double);
   template SymmetricTensor<2, 3> stress<3>(const Tensor<2, 3> &, double, double);
 } // namespace dualcontact

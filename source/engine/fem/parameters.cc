@@ -22,6 +22,13 @@ namespace dualcontact
     prm.declare_entry("Refinement radius", "0.6", Double(0),
                       "[L] Radius around the first contact point (the origin) "
                       "refined 'Local refinements' more times.");
+    prm.declare_entry("Volumetric strain", "full", dealii::Patterns::Selection("full|mean dilatation"),
+                      "full: the lambda div u div v term integrated like the rest; "
+                      "mean dilatation: on each cell's mean divergence (B-bar, "
+                      "selective reduced integration), which keeps degree-1 "
+                      "hexahedra and quadrilaterals from locking as nu -> 0.5 "
+                      "(doc/theory.md). On linear tetrahedra the divergence is one "
+                      "constant per cell already: it changes nothing there.");
     prm.declare_entry("Linear solver", "cg-amg", linear_solver_choices.pattern(),
                       "cg-amg: conjugate gradients with Trilinos ML algebraic "
                       "multigrid given the rigid-body modes; direct: Amesos "
@@ -50,6 +57,7 @@ namespace dualcontact
     prm.enter_subsection("Finite element");
     dimension             = prm.get_integer("Dimension");
     degree                = prm.get_integer("Degree");
+    mean_dilatation       = prm.get("Volumetric strain") == "mean dilatation";
     global_refinements    = prm.get_integer("Global refinements");
     local_refinements     = prm.get_integer("Local refinements");
     refinement_radius     = prm.get_double("Refinement radius");

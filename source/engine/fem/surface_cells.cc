@@ -49,7 +49,7 @@ namespace dualcontact
             continue;
           fv.reinit(cell);
           FullMatrix<double> k;
-          elastic_cell_matrix(fv, space.shear_modulus, space.poisson_ratio, k);
+          elastic_cell_matrix(fv, space.shear_modulus, space.poisson_ratio, space.mean_dilatation, k);
           cells.push_back(cell);
           matrices.push_back(k);
         }

@@ -34,6 +34,7 @@ namespace dualcontact
     dealii::DoFHandler<dim>                                   dof_handler;
     dealii::IndexSet                                          owned, relevant;
     const double                                              shear_modulus, poisson_ratio;
+    const bool mean_dilatation; ///< B-bar: the volumetric term on each cell's mean divergence
 
     /** @brief One scalar component of the space: FE_Q or FE_SimplexP of the same degree. */
     std::unique_ptr<dealii::FiniteElement<dim>> scalar_element() const;

@@ -40,6 +40,7 @@ namespace dualcontact
   {
     unsigned int dimension; ///< 3, or 2 for plane strain
     unsigned int degree; ///< FE_Q degree, 1 or 2
+    bool         mean_dilatation; ///< the volumetric term on the cell-mean divergence (B-bar)
     unsigned int global_refinements;
     unsigned int local_refinements; ///< extra levels near the stamp axis
     double       refinement_radius; ///< [L] where the local refinements go

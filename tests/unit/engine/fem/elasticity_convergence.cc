@@ -2,7 +2,8 @@
 // against a manufactured solution: u = (sin(pi x) sin(pi y), cos(pi x) sin(2 y)
 // [, ...]) on the unit square/cube, body force from -div sigma(u), Dirichlet
 // data u on the whole boundary. The L2 error must fall at rate p + 1 and the
-// H1 error at rate p for FE_Q of degree p.
+// H1 error at rate p for FE_Q of degree p; also for Q1 with the volumetric
+// term on the cell-mean divergence (B-bar), which must keep those rates.
 
 #include <dualcontact/engine/fem/elasticity.h>
 
@@ -84,7 +85,8 @@ namespace
   }
 
   template <int dim>
-  std::pair<double, double> solve(const unsigned degree, const unsigned refinements)
+  std::pair<double, double> solve(const unsigned degree, const unsigned refinements,
+                                  const bool mean_dilatation)
   {
     Triangulation<dim> tria;
     GridGenerator::hyper_cube(tria, 0, 1);
@@ -112,7 +114,7 @@ namespace
     for (const auto &cell : dofs.active_cell_iterators())
       {
         fv.reinit(cell);
-        elastic_cell_matrix(fv, G, nu, k);
+        elastic_cell_matrix(fv, G, nu, mean_dilatation, k);
         local_rhs = 0;
         for (unsigned q = 0; q < quadrature.size(); ++q)
           {
@@ -139,14 +141,15 @@ namespace
   }
 
   template <int dim>
-  void check_rates(const unsigned degree, const unsigned first, const unsigned last)
+  void check_rates(const unsigned degree, const unsigned first, const unsigned last,
+                   const bool mean_dilatation = false)
   {
     std::vector<std::pair<double, double>> e;
     for (unsigned r = first; r <= last; ++r)
-      e.push_back(solve<dim>(degree, r));
+      e.push_back(solve<dim>(degree, r, mean_dilatation));
     const double l2_rate = std::log2(e[e.size() - 2].first / e.back().first);
     const double h1_rate = std::log2(e[e.size() - 2].second / e.back().second);
-    std::cout << dim << "d Q" << degree << ": L2 errors";
+    std::cout << dim << "d Q" << degree << (mean_dilatation ? " mean dilatation" : "") << ": L2 errors";
     for (auto &x : e)
       std::cout << " " << x.first;
     std::cout << ", rates L2 " << l2_rate << " H1 " << h1_rate << std::endl;
@@ -160,5 +163,7 @@ int main()
   check_rates<2>(1, 3, 6);
   check_rates<2>(2, 2, 5);
   check_rates<3>(1, 1, 4);
+  check_rates<2>(1, 3, 6, true);
+  check_rates<3>(1, 1, 4, true);
   return test::finish();
 }
