@@ -1,17 +1,22 @@
 #!/usr/bin/python3
 """Stability at the extremes, measured (doc/stability.md draws on it).
 
-  stability_study.py [BUILD_DIR]
+  stability_study.py [BUILD_DIR] [--part steps|extremes]
 
 1. The step rho at 0.25 ... 2 times the estimated stable limit 2/lambda_max,
    for each scheme that takes a step, on the half-space (the paper's ball,
    M = 32, primal) and on the FEM ball on a block (dual): iterations and
    how the run ended.
 2. nu from 0 to 0.5: the half-space force, and the FEM force with degree 1
-   and 2 on the ball on a block (volumetric locking shown; a remedy is not
-   built yet).
+   (full and mean-dilatation volumetric term) and 2 on the ball on a block.
+   Parts 1 and 2 (--part steps, the default) write doc/stability_runs.md.
+3. --part extremes writes doc/stability_extremes.md: the depth from far
+   below one cell to past the grid's or S_c's edge, on both engines; grids
+   from very coarse to very fine; the largest eigenvalue of each operator
+   against h; the flat punch, whose force converges while its edge
+   pressure cannot.
 
-Prints the tables as it goes and writes doc/stability_runs.md.
+Prints the tables as it goes.
 """
 import argparse
 import json
@@ -65,17 +70,21 @@ def poisson_table(lines):
     lines += ["## nu towards incompressibility", "",
               "The ball R = 1 at delta = 0.05 (ball_block.prm's scene): "
               "total force on the half-space (M = 64, side 1) and on the FEM block "
-              "(quarter model, the prm's mesh) with degree 1 and 2, and the ratio FEM / "
+              "(quarter model, the prm's mesh with 2 global refinements) with degree 1, "
+              "degree 1 with the volumetric term on the cell-mean divergence (B-bar, "
+              "`Volumetric strain = mean dilatation`) and degree 2, and each ratio FEM / "
               "half-space.", "",
-              "| nu | half-space | FEM Q1 | Q1 / half-space | FEM Q2 | Q2 / half-space |",
-              "|---|---|---|---|---|---|"]
-    for nu in (0.0, 0.3, 0.45, 0.49, 0.499):
+              "| nu | half-space | FEM Q1 | Q1 / half-space | Q1 B-bar | B-bar / half-space "
+              "| FEM Q2 | Q2 / half-space |",
+              "|---|---|---|---|---|---|---|---|"]
+    for nu in (0.0, 0.3, 0.45, 0.49, 0.499, 0.4999):
         h, _ = run("ball_halfspace.prm", {"Material/Poisson ratio": nu, "Loading/Depth": 0.05,
                                           "Body/Half-space/Grid cells per side": 64})
         row = [f"{nu}", f"{h['total_force']:.5f}"]
-        for degree in (1, 2):
+        for degree, volumetric in ((1, "full"), (1, "mean dilatation"), (2, "full")):
             f, status = run("ball_block.prm", {"Material/Poisson ratio": nu,
                                                "Body/Finite element/Degree": degree,
+                                               "Body/Finite element/Volumetric strain": volumetric,
                                                "Body/Finite element/Global refinements": 2,
                                                "Solver/Scheme": "conjugate gradient",
                                                "Output/Write VTU": "false"})
@@ -85,14 +94,120 @@ def poisson_table(lines):
         print(lines[-1], flush=True)
     h, _ = run("ball_halfspace.prm", {"Material/Poisson ratio": 0.5, "Loading/Depth": 0.05,
                                       "Body/Half-space/Grid cells per side": 64})
-    lines += [f"| 0.5 | {h['total_force']:.5f} | refused (exit 2) | - | refused | - |", ""]
+    lines += [f"| 0.5 | {h['total_force']:.5f} | refused (exit 2) | - | refused | - | refused | - |", ""]
+
+
+def warnings_of(summary):
+    return ", ".join(w["code"] for w in summary.get("warnings", [])) or "-"
+
+
+def depth_table(lines):
+    lines += ["## The depth from below one cell to past the edge", "",
+              "The ball R = 1. Half-space: M = 32 on a side of 1 (cell 1/32); FEM: "
+              "ball_block.prm (cell 1/16 where it is refined). a_H = sqrt(R delta) is "
+              "Hertz's contact radius, the contact radius sqrt(area / pi) of the "
+              "cells or nodes in contact; the warnings are summary.json's codes.", "",
+              "| engine | depth | a_H / cell | outcome | contact radius / cell | F / F_Hertz | warnings |",
+              "|---|---|---|---|---|---|---|"]
+    cases = [("half-space", "ball_halfspace.prm", {"Body/Half-space/Grid cells per side": 32}, 1 / 32,
+              (1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.1627, 0.5, 2.0)),
+             ("FEM", "ball_block.prm", {"Output/Write VTU": "false"}, 2 / 2 ** 5,
+              (1e-4, 1e-3, 0.01, 0.05, 0.1)),
+             ("FEM, block 0.6 wide", "ball_block.prm",
+              {"Output/Write VTU": "false", "Body/Finite element/Block/Width": 0.6}, 2 / 2 ** 5,
+              (0.05, 0.1))]
+    for engine, scene, base, cell, depths in cases:
+        for depth in depths:
+            s, status = run(scene, dict(base, **{"Loading/Depth": depth, "Solver/Maximum iterations": 20000}))
+            if not s:
+                lines.append(f"| {engine} | {depth:g} | {(depth ** 0.5) / cell:.3g} | "
+                             f"{OUTCOME.get(status, status)} | - | - | - |")
+            else:
+                ratio = s["total_force"] / s["hertz_total_force"] if s.get("hertz_total_force") else float("nan")
+                lines.append(f"| {engine} | {depth:g} | {(depth ** 0.5) / cell:.3g} | "
+                             f"{OUTCOME.get(status, status)} ({s['iterations']}) | "
+                             f"{s['contact_radius'] / cell:.3g} | "
+                             f"{ratio:.4f} | {warnings_of(s)} |")
+            print(lines[-1], flush=True)
+    lines.append("")
+
+
+def grid_table(lines):
+    lines += ["## Very coarse to very fine grids", "",
+              "The paper's ball at delta = 0.1627 on the half-space, side 1: the force "
+              "against Hertz (the paraboloid), iterations, and the largest eigenvalue of "
+              "[B] from the step estimate (lambda_max = 1.8 / rho with the step 0.9 of "
+              "the limit). [B]'s entries scale like h / G, its row sums like the "
+              "side / G: lambda_max tends to a constant as h -> 0 while the smallest "
+              "eigenvalue falls like h, so the condition number grows like M.", "",
+              "| M | cells per contact radius | outcome | F / F_Hertz - 1 | lambda_max of [B] |",
+              "|---|---|---|---|---|"]
+    for m in (4, 8, 16, 32, 64, 128, 256):
+        s, status = run("ball_halfspace.prm", {"Body/Half-space/Grid cells per side": m,
+                                               "Solver/Maximum iterations": 50000,
+                                               "Output/Write VTU": "false"})
+        if s:
+            lines.append(f"| {m} | {0.4034 * m:.3g} | {OUTCOME.get(status, status)} ({s['iterations']}) | "
+                         f"{s['error_total_force']:+.4f} | {1.8 / s['step_size']:.4g} |")
+        else:
+            lines.append(f"| {m} | {0.4034 * m:.3g} | {OUTCOME.get(status, status)} | - | - |")
+        print(lines[-1], flush=True)
+    lines += ["", "The FEM dual's operator (the Dirichlet-to-Neumann map on S_c) against the "
+              "mesh, ball_block.prm with 2 local refinements: its largest eigenvalue grows "
+              "like 1/h (lambda_max = 1.8 / rho, rho in L/S), which is why the dual's "
+              "stable step shrinks with h (issue 8).", "",
+              "| global refinements | contact nodes | lambda_max | outcome |", "|---|---|---|---|"]
+    for refinements in (1, 2, 3, 4):
+        s, status = run("ball_block.prm", {"Body/Finite element/Global refinements": refinements,
+                                           "Output/Write VTU": "false"})
+        if s:
+            lines.append(f"| {refinements} | {s['contact_nodes']} | {1.8 / s['step_size']:.4g} | "
+                         f"{OUTCOME.get(status, status)} ({s['iterations']}) |")
+        print(lines[-1], flush=True)
+    lines.append("")
+
+
+def punch_table(lines):
+    lines += ["## The flat punch", "",
+              "prm/flat_punch.prm (radius a = 0.3, depth 0.01, side 0.8): the force "
+              "converges to 2 a E* delta as M grows, the largest pressure cannot: the "
+              "exact pressure p = F / (2 pi a sqrt(a^2 - r^2)) is infinite at the edge, "
+              "and the edge cells' value grows like sqrt(M).", "",
+              "| M | F / F_exact - 1 | max pressure / mean pressure | outcome |", "|---|---|---|---|"]
+    for m in (16, 32, 64, 128, 256):
+        s, status = run("flat_punch.prm", {"Body/Half-space/Grid cells per side": m,
+                                           "Solver/Maximum iterations": 50000,
+                                           "Output/Write VTU": "false"})
+        if s:
+            mean = s["total_force"] / (3.141592653589793 * 0.3 ** 2)
+            lines.append(f"| {m} | {s['total_force'] / s['closed_form_total_force'] - 1:+.4f} | "
+                         f"{s['max_pressure'] / mean:.3f} | {OUTCOME.get(status, status)} ({s['iterations']}) |")
+        print(lines[-1], flush=True)
+    lines.append("")
+
+
+def extremes():
+    lines = ["# Stability at the extremes", "",
+             f"Made by `tools/stability_study.py --part extremes` on {platform.node()} "
+             f"({os.cpu_count()} cores).", ""]
+    depth_table(lines)
+    grid_table(lines)
+    punch_table(lines)
+    with open(os.path.join(TOP, "doc", "stability_extremes.md"), "w") as f:
+        f.write("\n".join(lines))
+    print("wrote doc/stability_extremes.md")
 
 
 def main():
     global BUILD
     parser = argparse.ArgumentParser()
     parser.add_argument("build", nargs="?", default=os.path.join(TOP, "build"))
-    BUILD = parser.parse_args().build
+    parser.add_argument("--part", choices=("steps", "extremes"), default="steps")
+    arguments = parser.parse_args()
+    BUILD = arguments.build
+    if arguments.part == "extremes":
+        extremes()
+        return
     lines = ["# Stability runs", "",
              f"Made by `tools/stability_study.py` on {platform.node()} "
              f"({os.cpu_count()} cores). Cells: how the run ended (iterations).", ""]

@@ -19,6 +19,7 @@ namespace dualcontact
     , directory(dir)
     , root(root)
     , constraint(engine.constraint_at(scene.loading.depth))
+    , constraint_depth(scene.loading.depth)
     , form(make_formulation(scene.contact.algorithm, engine.body(), *scene.contact.law,
                             constraint.gap))
     , scheme(scheme_registry().create(scene.solver.scheme))
@@ -116,8 +117,14 @@ namespace dualcontact
   {
     outcome.depth      = depth;
     outcome.load_steps = step;
-    constraint         = engine.constraint_at(depth);
-    form->set_gap(constraint.gap);
+    // The constraint depends on the depth alone: rebuilt when the stamp
+    // moves (force control), not at every tangential or rolling step.
+    if (depth != constraint_depth)
+      {
+        constraint       = engine.constraint_at(depth);
+        constraint_depth = depth;
+        form->set_gap(constraint.gap);
+      }
     form->project(x); // the dual iterate must stay admissible when the stamp moves
     // An unsymmetric operator takes the first-order change off its monotone course.
     ConvergenceMonitor    monitor(scene.solver.monitor, scheme->monotone() && form->symmetric());

@@ -106,18 +106,22 @@ namespace dualcontact
     return found.empty() ? file : found;
   }
 
-  std::string describe_parse_error(const std::string &file,
-                                   const std::exception &error)
+  std::string message_of(const std::exception &error)
   {
-    // deal.II's what() carries a stack trace; print_info() is the message
-    // alone: "Line <N> of file <F>: ...". Reduce it to one line.
-    std::string message = error.what();
     if (const auto *base = dynamic_cast<const dealii::ExceptionBase *>(&error))
       {
         std::ostringstream info;
         base->print_info(info);
-        message = info.str();
+        return info.str();
       }
+    return error.what();
+  }
+
+  std::string describe_parse_error(const std::string &file,
+                                   const std::exception &error)
+  {
+    // Reduce deal.II's "Line <N> of file <F>: ..." to one line.
+    std::string  message = message_of(error);
     std::smatch  m;
     std::string  where = file;
     unsigned int line  = 0;

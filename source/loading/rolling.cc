@@ -153,20 +153,4 @@ namespace dualcontact
         s(k, j) = (state.displacement(k, j) - target_now(k, j)) / rolling_path.step;
     return s;
   }
-
-  Tensor<1, 3> tangential_force(const SurfaceField &traction, const ContactConstraint &constraint,
-                                const Vector<double> &areas, const double symmetry)
-  {
-    Tensor<1, 3> force;
-    if (traction.n_components() < 3)
-      return force;
-    for (unsigned int k = 0; k < traction.n_points(); ++k)
-      {
-        const auto frame = contact_frame(constraint.direction[k]);
-        for (unsigned int j = 0; j < 3; ++j)
-          force += symmetry * areas[k] * traction(k, j) * frame[j];
-      }
-    force[2] = 0; // the normal force is total_normal_force's
-    return force;
-  }
 } // namespace dualcontact

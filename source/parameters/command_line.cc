@@ -2,8 +2,6 @@
 #include <dualcontact/base/input_error.h>
 #include <dualcontact/parameters/json_scene.h>
 
-#include <deal.II/base/exceptions.h>
-
 #include <filesystem>
 #include <map>
 #include <regex>
@@ -166,14 +164,8 @@ namespace dualcontact
     /** The allowed values from deal.II's "does not match the given pattern <...>" message. */
     std::string pattern_in(const std::exception &error)
     {
-      std::string message = error.what();
-      if (const auto *base = dynamic_cast<const dealii::ExceptionBase *>(&error))
-        {
-          std::ostringstream info;
-          base->print_info(info);
-          message = info.str();
-        }
-      std::smatch m;
+      const std::string message = message_of(error);
+      std::smatch       m;
       if (std::regex_search(message, m, std::regex(R"(pattern <([^\n]*)>)")))
         return "; expected " + m[1].str();
       return " (see --print-parameters)";

@@ -46,10 +46,19 @@ namespace dualcontact
         summary.add("kalker_c11", kalker.c11);
         summary.add("kalker_c22", kalker.c22);
         write_points(context);
+        // The steps marched mean nothing for the direct method; Kalker's
+        // linear force nothing for the kinematic mode, whose slip is not a
+        // creepage.
         std::ostringstream line, kalker_line;
         line << "rolling        " << std::setw(12) << rolling_mode_choices.name(rolling.mode)
-             << "   creepage " << format_number(xi) << ", " << outcome.rolling_steps
-             << " rolling steps, F_x/(f P) = " << format_number(f * P > 0 ? Fx / (f * P) : 0., 4);
+             << "   creepage " << format_number(xi) << ", ";
+        if (rolling.method == RollingMethod::march)
+          line << outcome.rolling_steps << " rolling steps, ";
+        else
+          line << "steady state solved directly, ";
+        line << "F_x/(f P) = " << format_number(f * P > 0 ? Fx / (f * P) : 0., 4);
+        if (rolling.mode == RollingMode::kinematic)
+          return {line.str()};
         kalker_line << "Kalker linear  F_x " << format_number(-scale * kalker.c11 * xi)
                     << " (small creepage, nu = 0.5 exact)";
         return {line.str(), kalker_line.str()};

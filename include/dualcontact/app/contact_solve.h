@@ -53,6 +53,7 @@ namespace dualcontact
     const std::string                  directory;
     const bool                         root;
     ContactConstraint                  constraint;
+    double                             constraint_depth; ///< the depth @p constraint is for
     std::unique_ptr<Formulation>       form;
     std::unique_ptr<Scheme>            scheme;
     std::unique_ptr<HistoryWriter>     history;

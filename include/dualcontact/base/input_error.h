@@ -72,6 +72,13 @@ namespace dualcontact
   std::string subsection_path_at(const std::string &file, unsigned int line);
 
   /**
+   * @brief The message of @p error without deal.II's stack trace: for a
+   * deal.II exception its print_info() ("Line <N> of file <F>: ..."), else
+   * what().
+   */
+  std::string message_of(const std::exception &error);
+
+  /**
    * @brief Turn the exception deal.II throws from ParameterHandler::parse_input
    * into one line "file:line: entry 'X': problem".
    */

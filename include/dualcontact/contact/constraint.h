@@ -55,6 +55,14 @@ namespace dualcontact
                             const Vector<double> &areas, double symmetry);
 
   /**
+   * @brief The in-plane force the stamp exerts on the body, (F_x, F_y, 0):
+   * all components of @p traction along their frame vectors, over the areas
+   * (a tilted direction c gives the pressure an in-plane part too).
+   */
+  Tensor<1, 3> tangential_force(const SurfaceField &traction, const ContactConstraint &constraint,
+                                const Vector<double> &areas, double symmetry);
+
+  /**
    * @brief The constraint at the body's surface points @p points, with
    * outward unit normals @p normals, for the stamp at approach @p depth.
    */

@@ -113,7 +113,6 @@ namespace dualcontact
      */
     SurfaceField slip(const SurfaceState &state, const ContactConstraint &constraint) const;
 
-    const RollingPath &path() const { return rolling_path; }
 
   private:
     RollingPath               rolling_path;
@@ -123,11 +122,4 @@ namespace dualcontact
     Tensor<1, 3>              rigid_slip(unsigned int k) const;
   };
 
-  /**
-   * @brief The in-plane force the stamp exerts on the body, (F_x, F_y, 0):
-   * all components of @p traction along their frame vectors, over the areas
-   * (a tilted direction c gives the pressure an in-plane part too).
-   */
-  Tensor<1, 3> tangential_force(const SurfaceField &traction, const ContactConstraint &constraint,
-                                const Vector<double> &areas, double symmetry);
 } // namespace dualcontact

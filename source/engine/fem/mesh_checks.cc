@@ -7,7 +7,6 @@
 #include <deal.II/fe/mapping_fe.h>
 #include <deal.II/fe/fe_simplex_p.h>
 #include <deal.II/fe/mapping_q.h>
-#include <deal.II/grid/grid_tools.h>
 
 #include <algorithm>
 #include <array>
@@ -109,8 +108,7 @@ namespace dualcontact
           std::array<long long, dim> key;
           for (unsigned d = 0; d < dim; ++d)
             key[d] = std::llround(vertices[v][d] / grid);
-          const auto [it, fresh] = seen.emplace(key, v);
-          if (!fresh)
+          if (!seen.emplace(key, v).second)
             throw entry_error(locate, entry,
                               mesh + " has two nodes at " + where(vertices[v]) +
                                 ": the cells on either side are not joined (gmsh: Coherence Mesh, "

@@ -3,13 +3,16 @@
 #include <dualcontact/engine/fem/cad_boundary.h>
 #include <dualcontact/engine/fem/mesh_checks.h>
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_in.h>
 
 #include <gmsh.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 namespace dualcontact
@@ -162,6 +165,12 @@ namespace dualcontact
         const std::filesystem::path msh =
           std::filesystem::temp_directory_path() /
           ("dualcontact-" + std::to_string(::getpid()) + "-" + geo.stem().string() + ".msh");
+        // gmsh itself is silenced; a large geometry takes a while: say so.
+        const bool root  = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+        const auto start = std::chrono::steady_clock::now();
+        if (root)
+          std::cout << "  meshing " << geo.string() << " with gmsh (size factor " << size_factor << ") ..."
+                    << std::endl;
         std::string error;
         try
           {
@@ -198,6 +207,10 @@ namespace dualcontact
           throw entry_error(context.locate, section + "Mesh file",
                             "gmsh could not mesh '" + geo.string() + "': " +
                               (error.empty() ? "it wrote no mesh" : error));
+        if (root)
+          std::cout << "  meshed in "
+                    << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+                    << " s" << std::endl;
         return text;
       }
 
