@@ -119,6 +119,8 @@ namespace dualcontact
     static const std::vector<std::pair<std::string, std::string>> codes = {
       {"contact_at_grid_edge", "the contact reaches the edge of the half-space grid: the answer is cut"},
       {"contact_at_surface_edge", "the contact reaches the edge of the FEM candidate surface S_c: the answer is cut"},
+      {"contact_below_resolution", "the stamp presses in, but no surface point is in contact: the contact is smaller than the cells"},
+      {"coarse_contact", "the contact covers so few points (a radius under two cells) that its error is large"},
       {"locking_risk", "degree-1 elements near nu = 0.5 lock: the force comes out too high"},
       {"coarse_tolerance", "an absolute tolerance large against the pressure's scale"},
       {"output_incomplete", "a result file could not be written whole; the message names it"},

@@ -1,5 +1,6 @@
 #include <dualcontact/postprocess/postprocessor.h>
 
+#include <cmath>
 #include <sstream>
 
 namespace dualcontact
@@ -14,6 +15,37 @@ namespace dualcontact
      */
     class ModelWarnings : public Postprocessor
     {
+      /**
+       * Contact the surface's points cannot resolve: the stamp presses in
+       * (its lowest point is on the axis, so any depth > 0 penetrates the
+       * undeformed surface there) but no point is in contact, or so few that
+       * the contact radius is under two cells (fewer than 4 pi points of the
+       * whole body; 4 across in plane strain).
+       */
+      static std::pair<std::string, std::string> resolution_warning(const RunContext &context)
+      {
+        const double in_contact = context.state.sets.n_in_contact() * context.engine.symmetry_factor();
+        const double fewest     = context.engine.plane_strain() ? 4. : 4 * M_PI;
+        std::ostringstream s;
+        if (in_contact == 0 && context.outcome.depth > 0)
+          {
+            s << "the stamp presses " << context.outcome.depth
+              << " into the surface, but no surface point is in contact: the contact is smaller "
+                 "than the cells, and the zero force is the grid's, not the body's; refine near "
+                 "the contact (Grid cells per side, or the mesh)";
+            return {"contact_below_resolution", s.str()};
+          }
+        if (in_contact > 0 && in_contact < fewest)
+          {
+            s << "only about " << std::lround(in_contact)
+              << " surface points of the whole body are in contact (a contact radius under two "
+                 "cells): the force and pressures carry a large discretisation error; refine near "
+                 "the contact";
+            return {"coarse_contact", s.str()};
+          }
+        return {};
+      }
+
     public:
       std::vector<std::string> execute(const RunContext &context, Summary &summary) override
       {
@@ -32,6 +64,9 @@ namespace dualcontact
                  "dilatation, or Degree = 2";
             found.push_back({"locking_risk", s.str()});
           }
+        if (context.outcome.failure.empty())
+          if (auto w = resolution_warning(context); !w.second.empty())
+            found.push_back(w);
         std::vector<std::string> lines;
         for (const auto &[code, message] : found)
           {
