@@ -195,8 +195,6 @@ namespace dualcontact
     rolling.emplace(parameters, engine.rolling_path(), stamp, scene.stamp.radius, outcome.depth);
     stage = SolveStage::rolling;
     const bool resuming = resumed && resumed->stage == SolveStage::rolling;
-    if (resuming && parameters.mode == RollingMode::free)
-      rolling->set_longitudinal_creepage(resumed->creepage);
     if (parameters.mode != RollingMode::free)
       {
         march_to_steady_state();
@@ -259,16 +257,11 @@ namespace dualcontact
         const SurfaceField before          = form->state().traction;
         form->set_tangential_target(from_checkpoint ? *stored : rolling->target(form->state(), constraint));
         outcome.result = solve_at_depth(outcome.depth, outcome.load_steps + 1).iteration;
-        if (from_checkpoint) // the step before the checkpoint is not known: no steadiness test
-          {
-            ++outcome.rolling_steps;
-            if (!outcome.result.converged)
-              return false;
-            continue;
-          }
         ++outcome.rolling_steps;
         if (!outcome.result.converged)
           return false;
+        if (from_checkpoint) // the step before the checkpoint is not known: no steadiness test
+          continue;
         const SurfaceField &after = form->state().traction;
         double              change = 0, peak = 0;
         for (unsigned int i = 0; i < after.values().size(); ++i)

@@ -69,12 +69,14 @@ namespace
       }
   }
 
-  /** Solve on @p tria with u = g on the boundary and no load; the largest nodal error against g. */
-  double patch_error(const Triangulation<2> &tria, const double nu, const bool mean, const Function<2> &g)
+  /**
+   * The displacement on @p dofs with u = g on boundary id 0 and the
+   * traction (0, @p shear) on boundary id 1, by a direct solve.
+   */
+  Vector<double> solve(const DoFHandler<2> &dofs, const double nu, const bool mean, const Function<2> &g,
+                       const double shear)
   {
-    FESystem<2>   fe(FE_Q<2>(1), 2);
-    DoFHandler<2> dofs(tria);
-    dofs.distribute_dofs(fe);
+    const FiniteElement<2>   &fe = dofs.get_fe();
     AffineConstraints<double> constraints;
     VectorTools::interpolate_boundary_values(dofs, 0, g, constraints);
     constraints.close();
@@ -83,8 +85,10 @@ namespace
     SparsityPattern sp;
     sp.copy_from(dsp);
     SparseMatrix<double> matrix(sp);
-    Vector<double>       rhs(dofs.n_dofs()), u(dofs.n_dofs()), exact(dofs.n_dofs());
-    FEValues<2> fv(fe, QGauss<2>(2), update_gradients | update_JxW_values | update_quadrature_points);
+    Vector<double>       rhs(dofs.n_dofs()), u(dofs.n_dofs());
+    const unsigned       n = fe.degree + 1;
+    FEValues<2>          fv(fe, QGauss<2>(n), update_gradients | update_JxW_values);
+    FEFaceValues<2>      ff(fe, QGauss<1>(n), update_values | update_JxW_values);
     FullMatrix<double>                   k;
     Vector<double>                       local(fe.n_dofs_per_cell());
     std::vector<types::global_dof_index> local_dofs(fe.n_dofs_per_cell());
@@ -93,6 +97,14 @@ namespace
         fv.reinit(cell);
         elastic_cell_matrix(fv, G, nu, mean, k);
         local = 0;
+        for (const unsigned f : cell->face_indices())
+          if (shear != 0 && cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == 1)
+            {
+              ff.reinit(cell, f);
+              for (unsigned q = 0; q < ff.n_quadrature_points; ++q)
+                for (unsigned i = 0; i < fe.n_dofs_per_cell(); ++i)
+                  local[i] += ff.shape_value_component(i, q, 1) * shear * ff.JxW(q);
+            }
         cell->get_dof_indices(local_dofs);
         constraints.distribute_local_to_global(k, local, local_dofs, matrix, rhs);
       }
@@ -100,9 +112,19 @@ namespace
     direct.initialize(matrix);
     direct.vmult(u, rhs);
     constraints.distribute(u);
+    return u;
+  }
+
+  /** Solve on @p tria with u = g on the boundary and no load; the largest nodal error against g. */
+  double patch_error(const Triangulation<2> &tria, const double nu, const bool mean, const Function<2> &g)
+  {
+    FESystem<2>   fe(FE_Q<2>(1), 2);
+    DoFHandler<2> dofs(tria);
+    dofs.distribute_dofs(fe);
+    Vector<double> error = solve(dofs, nu, mean, g, 0.), exact(dofs.n_dofs());
     VectorTools::interpolate(dofs, g, exact);
-    u -= exact;
-    return u.linfty_norm();
+    error -= exact;
+    return error.linfty_norm();
   }
 
   /** u = A x + b, a constant strain with a rotation. */
@@ -124,41 +146,8 @@ namespace
     FESystem<2>   fe(FE_Q<2>(degree), 2);
     DoFHandler<2> dofs(tria);
     dofs.distribute_dofs(fe);
-    AffineConstraints<double> constraints;
-    VectorTools::interpolate_boundary_values(dofs, 0, Functions::ZeroFunction<2>(2), constraints);
-    constraints.close();
-    DynamicSparsityPattern dsp(dofs.n_dofs());
-    DoFTools::make_sparsity_pattern(dofs, dsp, constraints, false);
-    SparsityPattern sp;
-    sp.copy_from(dsp);
-    SparseMatrix<double> matrix(sp);
-    Vector<double>       rhs(dofs.n_dofs()), u(dofs.n_dofs());
-    FEValues<2>     fv(fe, QGauss<2>(degree + 1), update_gradients | update_JxW_values);
-    FEFaceValues<2> ff(fe, QGauss<1>(degree + 1), update_values | update_JxW_values);
-    FullMatrix<double>                   k;
-    Vector<double>                       local(fe.n_dofs_per_cell());
-    std::vector<types::global_dof_index> local_dofs(fe.n_dofs_per_cell());
-    for (const auto &cell : dofs.active_cell_iterators())
-      {
-        fv.reinit(cell);
-        elastic_cell_matrix(fv, G, nu, mean, k);
-        local = 0;
-        for (const unsigned f : cell->face_indices())
-          if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == 1)
-            {
-              ff.reinit(cell, f);
-              for (unsigned q = 0; q < ff.n_quadrature_points; ++q)
-                for (unsigned i = 0; i < fe.n_dofs_per_cell(); ++i)
-                  local[i] += ff.shape_value_component(i, q, 1) * 1e-3 * ff.JxW(q);
-            }
-        cell->get_dof_indices(local_dofs);
-        constraints.distribute_local_to_global(k, local, local_dofs, matrix, rhs);
-      }
-    SparseDirectUMFPACK direct;
-    direct.initialize(matrix);
-    direct.vmult(u, rhs);
-    constraints.distribute(u);
-    Vector<double> at(2);
+    const Vector<double> u = solve(dofs, nu, mean, Functions::ZeroFunction<2>(2), 1e-3);
+    Vector<double>       at(2);
     VectorTools::point_value(dofs, u, Point<2>(4, 0.5), at);
     return at[1];
   }
