@@ -17,7 +17,9 @@ namespace dualcontact
      * separated for the dual) take a conjugate-gradient step with the exact
      * line minimum along the direction; the step is projected onto the bound;
      * a bound point whose residual pulls it off the bound is freed by a
-     * gradient step of the same length, and the conjugacy restarts. Each
+     * gradient step of the same length, and the conjugacy restarts; so
+     * does it when the projection has bent the direction so far that it no
+     * longer descends (a zero step would read as convergence). Each
      * iteration applies A once more than the driver's evaluation; no step
      * estimate is needed. Normal component only (frictionless).
      */
@@ -51,13 +53,23 @@ namespace dualcontact
           d[i] = free(i) ? -g[i] + beta * d[i] : 0.;
         previous_norm = norm;
         double tau    = line_minimum(form, g, free);
+        if (!(tau > 0) && beta > 0)
+          {
+            // The projection broke the conjugacy so far that the direction
+            // no longer descends: restart from steepest descent.
+            for (unsigned int i = 0; i < v.size(); ++i)
+              d[i] = free(i) ? -g[i] : 0.;
+            tau = line_minimum(form, g, free);
+          }
         if (!(tau > 0))
           {
             // Nothing free to step on (no contact at all in the primal form):
-            // a gradient step, for the bound points the residual pulls in.
+            // a gradient step on the free points and the bound points the
+            // residual pulls in.
+            const auto moves = [&](const unsigned int i) { return free(i) || g[i] > 0; };
             for (unsigned int i = 0; i < v.size(); ++i)
-              d[i] = g[i] > 0 ? -g[i] : 0.;
-            tau = line_minimum(form, g, [&](const unsigned int i) { return g[i] > 0; });
+              d[i] = moves(i) ? -g[i] : 0.;
+            tau = line_minimum(form, g, moves);
           }
         x.values().add(tau, d);
         form.project(x);
