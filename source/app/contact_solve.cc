@@ -126,8 +126,12 @@ namespace dualcontact
         form->set_gap(constraint.gap);
       }
     form->project(x); // the dual iterate must stay admissible when the stamp moves
-    // An unsymmetric operator takes the first-order change off its monotone course.
-    ConvergenceMonitor    monitor(scene.solver.monitor, scheme->monotone() && form->symmetric());
+    // An unsymmetric operator takes the first-order change off its monotone
+    // course, and so does Coulomb's law: its disc's radius f |p| moves with
+    // the pressure, so the step is no projection onto one convex set (with
+    // nu = 0.3 and f = 100 the change jumped 30-fold once and then fell).
+    const bool         monotone = scheme->monotone() && form->symmetric() && form->n_components() == 1;
+    ConvergenceMonitor monitor(scene.solver.monitor, monotone);
     const IterationResult r = run_iteration(
       *form, *scheme, monitor, outcome.step, x,
       [this](const IterationRecord &rec, const SurfaceState &state) { observe(rec, state); },

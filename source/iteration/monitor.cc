@@ -105,7 +105,10 @@ namespace dualcontact
     // shrinks: judge the mean of log(change) over each block of W iterations
     // (a geometric mean, which neither a spike up nor one down decides),
     // which must keep setting new lows; the lowest may not lie in the first
-    // half of the blocks (nor 4 blocks back).
+    // half of the blocks (nor 4 blocks back). A block clearly below the one
+    // before (by 5 % in the geometric mean) is not held against the run: it
+    // is falling again after a rise, as Coulomb friction's do when points
+    // change between stick and slip (a cycle's blocks do not fall).
     block_log_sum += std::log(std::max(rec.max_change, 1e-300));
     if ((n - 1) % W != 0)
       return {};
@@ -114,8 +117,9 @@ namespace dualcontact
     block_log_sum             = 0;
     if (blocks == 1 || level < lowest_level)
       lowest_level = level, without_progress = 0;
-    else
+    else if (!(level < previous_level + std::log(0.95)))
       ++without_progress;
+    previous_level = level;
     const unsigned int window = std::max(4u, blocks / 2);
     if (without_progress >= window)
       return "the mean log change of a block of " + std::to_string(W) +

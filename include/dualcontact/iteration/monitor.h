@@ -64,7 +64,7 @@ namespace dualcontact
     const bool            monotone;
     Vector<double>        previous_traction;
     IterationRecord       previous{};
-    double                first_change = 0, lowest_level = 0, block_log_sum = 0;
+    double                first_change = 0, lowest_level = 0, previous_level = 0, block_log_sum = 0;
     std::deque<double>    recent_changes; ///< the last W changes (monotone schemes)
     unsigned int          without_progress = 0;
 
