@@ -32,6 +32,14 @@ namespace dualcontact
                       "and at the end of a run stopped by the iteration cap; "
                       "`dualcontact --resume DIR` goes on from it. 0: every "
                       "iteration; -1: never. A converged run removes it.");
+    prm.declare_entry("Spectrum steps", "0", dealii::Patterns::Integer(0, 10000),
+                      "[-] After the solve, measure the extreme eigenvalues of the "
+                      "iteration's linear part (the compliance for the primal, the "
+                      "stiffness on S_c for the dual) by this many Lanczos steps, on the "
+                      "whole surface and on the points that move at the solution: "
+                      "summary.json's lambda_min, lambda_max and condition numbers. Each "
+                      "step is one operator application (an elastic solve on a FEM "
+                      "body), twice over. 0: not measured.");
     prm.declare_entry("Print timings", "true", dealii::Patterns::Bool(),
                       "Print wall-clock timings to the screen (off in tests "
                       "whose screen output is compared).");
@@ -52,6 +60,7 @@ namespace dualcontact
     print_timings = prm.get_bool("Print timings");
     progress_interval = prm.get_double("Progress interval");
     checkpoint_interval = prm.get_double("Checkpoint interval");
+    spectrum_steps      = prm.get_integer("Spectrum steps");
     prm.leave_subsection();
   }
 } // namespace dualcontact

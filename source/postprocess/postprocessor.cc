@@ -14,7 +14,8 @@
   X(model_warnings)                   \
   X(profiles)                         \
   X(fields)                           \
-  X(run_info)
+  X(run_info)                         \
+  X(spectrum)
 
 namespace dualcontact
 {

@@ -20,6 +20,7 @@ namespace dualcontact
     bool                      write_vtu;
     bool                      print_timings;
     double                    progress_interval; ///< [s] between progress lines
+    unsigned int              spectrum_steps; ///< Lanczos steps of the spectrum measure; 0 none
     double                    checkpoint_interval; ///< [s] between checkpoints; 0 every iteration, < 0 never
 
 
