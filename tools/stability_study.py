@@ -15,6 +15,14 @@
    from very coarse to very fine; the largest eigenvalue of each operator
    against h; the flat punch, whose force converges while its edge
    pressure cannot.
+4. --part spectrum writes doc/stability_spectrum.md: both extreme
+   eigenvalues (Lanczos, Output/Spectrum steps) of [B], and of the FEM
+   stiffness and compliance on S_c, against h, on the whole surface and on
+   the points that move at the solution, with their condition numbers.
+5. --part friction writes doc/stability_friction.md: Coulomb's f from 0
+   to 1e8 on the Cattaneo-Mindlin scene (nu = 0.5 and 0.3), and steady
+   rolling at creepages from 0 to far past full slip: how each run ended,
+   its iterations, the forces and the stick share.
 
 Prints the tables as it goes.
 """
@@ -186,6 +194,117 @@ def punch_table(lines):
     lines.append("")
 
 
+def spectrum_row(label, summary, status, first_cells):
+    if not summary:
+        return f"| {label} | {OUTCOME.get(status, status)} |" + " - |" * 7
+    s = summary
+    return (f"| {label} | {first_cells} | {s['lambda_min']:.4g} | {s['lambda_max']:.4g} | "
+            f"{s['condition_number']:.4g} | {s['moving_points']} | {s['moving_lambda_min']:.4g} | "
+            f"{s['moving_lambda_max']:.4g} | {s['moving_condition_number']:.4g} |")
+
+
+def spectrum():
+    lines = ["# The spectrum against h", "",
+             f"Made by `tools/stability_study.py --part spectrum` on {platform.node()} "
+             f"({os.cpu_count()} cores). Extreme eigenvalues of the iteration's linear part "
+             "by Lanczos with full reorthogonalization (`Output/Spectrum steps`), on the whole "
+             "surface and on the points that move at the solution (in contact for the "
+             "primal, out of contact for the dual). Lanczos finds lambda_max within a few "
+             "tens of steps; lambda_min from inside, so a condition number here is a lower "
+             "bound (exact when the steps reach the number of points).", "",
+             "## The half-space [B] (compliance, primal)", "",
+             "The paper's ball at delta = 0.1627, side 1, 200 Lanczos steps.", "",
+             "| M | h | lambda_min | lambda_max | condition | points in contact | lambda_min there "
+             "| lambda_max there | condition there |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for m in (8, 16, 32, 64, 128, 256):
+        s, status = run("ball_halfspace.prm", {"Body/Half-space/Grid cells per side": m,
+                                               "Solver/Scheme": "conjugate gradient",
+                                               "Output/Spectrum steps": 200,
+                                               "Output/Write VTU": "false"})
+        lines.append(spectrum_row(m, s, status, f"{1 / m:.4g}"))
+        print(lines[-1], flush=True)
+    lines += ["", "## The FEM ball on a block: stiffness (dual) and compliance (primal) on S_c", "",
+              "ball_block.prm (Q1, 2 local refinements), 80 Lanczos steps; h is the cell "
+              "size where the mesh is refined. The dual's linear part is the stiffness "
+              "(Dirichlet-to-Neumann map) on S_c, in S/L; the primal's the compliance, in L/S.",
+              "", "| form, global refinements | h | lambda_min | lambda_max | condition | moving "
+              "points | lambda_min there | lambda_max there | condition there |",
+              "|---|---|---|---|---|---|---|---|---|"]
+    for algorithm in ("dual", "primal"):
+        for refinements in (1, 2, 3, 4):
+            s, status = run("ball_block.prm", {"Body/Finite element/Global refinements": refinements,
+                                               "Contact/Algorithm": algorithm,
+                                               "Solver/Scheme": "conjugate gradient",
+                                               "Output/Spectrum steps": 80,
+                                               "Output/Write VTU": "false"})
+            lines.append(spectrum_row(f"{algorithm}, {refinements}", s, status,
+                                      f"{2 / 2 ** (refinements + 2):.4g}"))
+            print(lines[-1], flush=True)
+    lines.append("")
+    with open(os.path.join(TOP, "doc", "stability_spectrum.md"), "w") as f:
+        f.write("\n".join(lines))
+    print("wrote doc/stability_spectrum.md")
+
+
+def friction_table(lines):
+    lines += ["## Coulomb's f from 0 to 1e8 (static tangential loading)", "",
+              "prm/cattaneo_mindlin.prm (paraboloid R = 1, delta = 0.09, a tangential shift "
+              "0.01 after the normal load, M = 64), primal, Anderson. Against the frictionless "
+              "run of the same scene: the normal force. While f P is below the tangential force "
+              "that full stick needs (the f = 1e8 row's F_x), the contact slips whole and "
+              "|F_x| = f P; above it a stick zone grows to fill the contact.", "",
+              "| nu | f | outcome | F_z / frictionless - 1 | F_x | F_x / (f P) | stick / contact area |",
+              "|---|---|---|---|---|---|---|"]
+    for nu in (0.5, 0.3):
+        free, _ = run("cattaneo_mindlin.prm", {"Material/Poisson ratio": nu,
+                                               "Contact/Law": "frictionless",
+                                               "Loading/Tangential shift x1": 0,
+                                               "Output/Write VTU": "false"})
+        for f in (0, 1e-8, 1e-4, 0.01, 0.2, 1, 100, 1e8):
+            s, status = run("cattaneo_mindlin.prm", {"Material/Poisson ratio": nu,
+                                                     "Contact/Coulomb/Friction coefficient": f,
+                                                     "Solver/Maximum iterations": 20000,
+                                                     "Output/Write VTU": "false"})
+            if not s:
+                lines.append(f"| {nu} | {f:g} | {OUTCOME.get(status, status)} | - | - | - | - |")
+                continue
+            ratio = s["tangential_force_x"] / (f * s["total_force"]) if f > 0 else 0
+            stick = s["stick_area"] / max(s["contact_area"], 1e-300)
+            lines.append(f"| {nu} | {f:g} | {OUTCOME.get(status, status)} ({s['iterations']}) | "
+                         f"{s['total_force'] / free['total_force'] - 1:+.2e} | "
+                         f"{s['tangential_force_x']:+.5g} | {ratio:+.4f} | {stick:.3f} |")
+            print(lines[-1], flush=True)
+    lines += ["", "## Rolling from zero creepage to far past full slip", "",
+              "tests/cli/rolling_kalker_linear_32.prm (nu = 0.5, a = 0.1 R, f = 0.3, M = 32), "
+              "the longitudinal creepage xi against the full-slip scale f a / R = 0.03, up "
+              "to xi = 1, the largest the entry takes.", "",
+              "| xi R / (f a) | outcome | F_x / (f P) | stick / contact area |", "|---|---|---|---|"]
+    scene = os.path.join(TOP, "tests", "cli", "rolling_kalker_linear_32.prm")
+    # The creepage entry takes |xi| <= 1: 1 / 0.03 is the farthest past full slip.
+    for x in (0, 1e-6, 1e-3, 0.1, 1, 3, 10, 1 / 0.03):
+        s, status = run(scene, {"Loading/Rolling/Longitudinal creepage": x * 0.03,
+                                "Solver/Maximum iterations": 20000, "Output/Write VTU": "false"})
+        if not s:
+            lines.append(f"| {x:.4g} | {OUTCOME.get(status, status)} | - | - |")
+            continue
+        stick = s["stick_area"] / max(s["contact_area"], 1e-300)
+        lines.append(f"| {x:.4g} | {OUTCOME.get(status, status)} ({s['iterations']}) | "
+                     f"{s['creep_force_ratio_x']:+.4f} | {stick:.3f} |")
+        print(lines[-1], flush=True)
+    lines.append("")
+
+
+def friction():
+    lines = ["# Friction and rolling at the extremes", "",
+             f"Made by `tools/stability_study.py --part friction` on {platform.node()} "
+             f"({os.cpu_count()} cores).", ""]
+    friction_table(lines)
+    with open(os.path.join(TOP, "doc", "stability_friction.md"), "w") as f:
+        f.write("\n".join(lines))
+    print("wrote doc/stability_friction.md")
+
+
 def extremes():
     lines = ["# Stability at the extremes", "",
              f"Made by `tools/stability_study.py --part extremes` on {platform.node()} "
@@ -202,11 +321,17 @@ def main():
     global BUILD
     parser = argparse.ArgumentParser()
     parser.add_argument("build", nargs="?", default=os.path.join(TOP, "build"))
-    parser.add_argument("--part", choices=("steps", "extremes"), default="steps")
+    parser.add_argument("--part", choices=("steps", "extremes", "spectrum", "friction"), default="steps")
     arguments = parser.parse_args()
     BUILD = arguments.build
     if arguments.part == "extremes":
         extremes()
+        return
+    if arguments.part == "spectrum":
+        spectrum()
+        return
+    if arguments.part == "friction":
+        friction()
         return
     lines = ["# Stability runs", "",
              f"Made by `tools/stability_study.py` on {platform.node()} "
