@@ -52,5 +52,11 @@ add_executable(dualcontact app/main.cc)
 target_link_libraries(dualcontact dualcontact_lib)
 deal_ii_setup_target(dualcontact)
 
+# A study program on the library (doc/fig3_breakdown.md), built and tested
+# with the rest so it cannot rot.
+add_executable(fig3_breakdown tools/fig3_breakdown.cc)
+target_link_libraries(fig3_breakdown dualcontact_lib)
+deal_ii_setup_target(fig3_breakdown)
+
 enable_testing()
 add_subdirectory(tests)

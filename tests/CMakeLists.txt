@@ -126,3 +126,23 @@ add_test(NAME doc/summary_schema
 
 # --- The layout's limits: no library file over 400 lines, no function over 80
 add_test(NAME style/lengths COMMAND ${PYTHON3} ${PROJECT_SOURCE_DIR}/tools/function_lengths.py)
+
+# --- The study programs and recipes in tools/ ----------------------------------
+# The Fig. 3 breakdown checks that its own combination is dualcontact's.
+add_test(NAME tools/fig3_breakdown COMMAND fig3_breakdown 16)
+# The accuracy-target recipe (doc/accuracy.md) on two scenes it was not tuned
+# on: the elliptic stamp on the half-space, and a plane-strain FEM body under
+# a paraboloid with Q1 elements (the prm's cylinder has a sphere and Q2);
+# each against a reference two levels finer.
+add_test(NAME tools/accuracy_target_elliptic
+         COMMAND ${PYTHON3} ${PROJECT_SOURCE_DIR}/tools/accuracy_target.py
+                 ${PROJECT_SOURCE_DIR}/prm/elliptic_expression.prm --target 0.001
+                 --build $<TARGET_FILE_DIR:dualcontact> --verify finer)
+add_test(NAME tools/accuracy_target_plane_strain
+         COMMAND ${PYTHON3} ${PROJECT_SOURCE_DIR}/tools/accuracy_target.py
+                 ${PROJECT_SOURCE_DIR}/prm/cylinder_plane_strain.prm --target 0.003
+                 --set Stamp/Shape=paraboloid --set Stamp/Radius=2 --set Loading/Depth=0.02
+                 --set "Material/Poisson ratio=0.2" --set "Body/Finite element/Degree=1"
+                 --build $<TARGET_FILE_DIR:dualcontact> --verify finer)
+set_tests_properties(tools/accuracy_target_elliptic tools/accuracy_target_plane_strain
+                     PROPERTIES ENVIRONMENT "${MPI_ENV}")
