@@ -59,6 +59,13 @@ namespace dualcontact
         VectorTools::interpolate_boundary_values(*space.mapping, space.dof_handler, id,
                                                  Functions::ZeroFunction<dim>(dim), c, mask);
       }
+    {
+      ComponentMask in_plane(dim, true);
+      in_plane.set(dim - 1, false); // the normal to the contact plane, x3, is free
+      VectorTools::interpolate_boundary_values(*space.mapping, space.dof_handler,
+                                               BoundaryId::side_in_plane,
+                                               Functions::ZeroFunction<dim>(dim), c, in_plane);
+    }
     c.close();
   }
 

@@ -210,7 +210,8 @@ namespace dualcontact
       if (!cell->is_artificial())
         for (const unsigned f : cell->face_indices())
           if (cell->face(f)->at_boundary() && (cell->face(f)->boundary_id() == BoundaryId::free ||
-                                               cell->face(f)->boundary_id() == BoundaryId::fixed))
+                                               cell->face(f)->boundary_id() == BoundaryId::fixed ||
+                                               cell->face(f)->boundary_id() == BoundaryId::side_in_plane))
             {
               cell->get_dof_indices(dofs);
               const std::vector<bool> on_face = dofs_on_face<dim>(cell, f, dofs);

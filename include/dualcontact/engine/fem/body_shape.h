@@ -27,6 +27,8 @@ namespace dualcontact
     constexpr unsigned int free       = 2; ///< traction-free
     constexpr unsigned int symmetry_x = 3; ///< the plane x1 = 0: u1 = 0
     constexpr unsigned int symmetry_y = 4; ///< the plane x2 = 0: u2 = 0
+    /** A side held in the contact plane: u1 = u2 = 0 (u1 in 2d), u3 free (deal.II's step-42). */
+    constexpr unsigned int side_in_plane = 5;
   } // namespace BoundaryId
 
   /** @brief What a shape may need to know to make its mesh. */

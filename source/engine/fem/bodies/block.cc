@@ -14,8 +14,8 @@ namespace dualcontact
   {
     /**
      * |x1|, |x2| <= W/2 (from 0 on symmetry planes), 0 <= x3 <= H: S_c the
-     * face x3 = 0, fixed at x3 = H. A thin block is a layer bonded to a
-     * rigid foundation.
+     * face x3 = 0, fixed at x3 = H, the sides free or held in the contact
+     * plane. A thin block is a layer bonded to a rigid foundation.
      */
     class Block : public BodyShape
     {
@@ -25,6 +25,7 @@ namespace dualcontact
         prm.enter_subsection("Block");
         W = prm.get_double("Width");
         H = prm.get_double("Height");
+        sides_in_plane = prm.get("Sides") == "held in plane";
         prm.leave_subsection();
         require(W > 0 && H > 0, locate, "Body/Finite element/Block/Width",
                 "block sides must be > 0");
@@ -42,6 +43,11 @@ namespace dualcontact
         prm.enter_subsection("Block");
         prm.declare_entry("Width", "4", Patterns::Double(0), "[L] Side along x1 and x2.");
         prm.declare_entry("Height", "2", Patterns::Double(0), "[L] Thickness along x3.");
+        prm.declare_entry("Sides", "free", Patterns::Selection("free|held in plane"),
+                          "The four sides |x1| = W/2, |x2| = W/2: traction-free, or held in "
+                          "the contact plane (u1 = u2 = 0, u3 free: rollers that let the "
+                          "block slide along x3, as deal.II's step-42 holds its cube). "
+                          "Symmetry planes stay symmetry planes.");
         prm.leave_subsection();
       }
 
@@ -51,6 +57,7 @@ namespace dualcontact
 
     private:
       double W, H;
+      bool   sides_in_plane;
 
       template <int dim>
       void make(Triangulation<dim> &tria, const MeshContext &context) const
@@ -77,7 +84,7 @@ namespace dualcontact
               {
                 const unsigned int c = face->boundary_id(), direction = c / 2;
                 const bool         lower_side = (c % 2 == 0);
-                unsigned int       id         = BoundaryId::free;
+                unsigned int       id = sides_in_plane ? BoundaryId::side_in_plane : BoundaryId::free;
                 if (direction == dim - 1)
                   id = lower_side ? BoundaryId::contact : BoundaryId::fixed;
                 else if (lower_side && lower[direction] == 0.)
