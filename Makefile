@@ -4,7 +4,7 @@
 BUILD ?= build
 JOBS  ?= 2
 
-.PHONY: all setup build run test benchmark benchmark-fem benchmark-rolling verify paper-example figures clean
+.PHONY: all setup build run test benchmark benchmark-fem benchmark-step42 benchmark-rolling verify paper-example figures clean
 
 all: run
 
@@ -26,6 +26,9 @@ benchmark: build
 
 benchmark-fem: build
 	/usr/bin/python3 tools/benchmark_fem.py $(BUILD)
+
+benchmark-step42: build
+	/usr/bin/python3 tools/benchmark_step42.py $(BUILD)
 
 benchmark-rolling: build
 	/usr/bin/python3 tools/rolling_study.py $(BUILD)

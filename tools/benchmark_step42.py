@@ -1,0 +1,185 @@
+#!/usr/bin/python3
+"""dualcontact against deal.II's step-42 on step-42's own scene (doc/benchmark_step42.md).
+
+  benchmark_step42.py [BUILD_DIR] [--levels 3 4 5] [--ranks 1 2]
+
+Builds Debian's step-42 (package libdeal.ii-doc) under BUILD_DIR/step42 with
+its yield stress raised to 1e10, so that it stays elastic, and without its
+graphical output, then runs both programs on the same globally refined
+meshes of the unit cube (2^L cells per side, Q1): step-42 with
+"number of initial refinements = L" and one cycle, dualcontact with
+prm/step42_cube.prm at L global refinements and no local ones. Tabulates
+dofs, the contact force, the wall time of the whole process and the peak
+resident memory, on 1 and 2 ranks, and each force against the limit
+extrapolated from the three finest levels of the same program.
+"""
+import argparse
+import math
+import os
+import platform
+import re
+import resource
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import summary_file  # noqa: E402
+
+TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SOURCE = "/usr/share/doc/libdeal.ii-doc/examples/step-42"
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+
+def build_step42(build):
+    target = os.path.join(build, "step42")
+    program = os.path.join(target, "build", "step-42")
+    if os.path.exists(program):
+        return program
+    if not os.path.exists(os.path.join(SOURCE, "step-42.cc")):
+        sys.exit(f"benchmark_step42.py: {SOURCE}/step-42.cc not found: "
+                 "apt-get install -y libdeal.ii-doc")
+    source = os.path.join(target, "source")
+    shutil.copytree(SOURCE, source, dirs_exist_ok=True)
+    path = os.path.join(source, "step-42.cc")
+    with open(path) as f:
+        text = f.read()
+    patched = text.replace("sigma_0(400.0)", "sigma_0(1e10)")
+    patched = patched.replace("output_results(current_refinement_cycle);",
+                              "// output_results(current_refinement_cycle); (benchmark: no output)")
+    if patched.count("1e10") < 1 or "benchmark: no output" not in patched:
+        sys.exit("benchmark_step42.py: step-42.cc is not the version this script knows how to patch")
+    with open(path, "w") as f:
+        f.write(patched)
+    print("building step-42 (elastic, no graphical output) ...", flush=True)
+    subprocess.run(["cmake", "-S", source, "-B", os.path.join(target, "build"),
+                    "-DCMAKE_BUILD_TYPE=Release"], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(["make", "-C", os.path.join(target, "build"), "-j2"], check=True,
+                   stdout=subprocess.DEVNULL)
+    return program
+
+
+def timed(cmd, cwd):
+    """Run @p cmd; (stdout, wall seconds, peak resident MB of the children)."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    start = time.time()
+    out = subprocess.run(cmd, cwd=cwd, env=ENV, check=True, capture_output=True, text=True).stdout
+    wall = time.time() - start
+    peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    return out, wall, max(peak, before) / 1024.
+
+
+def mpi(ranks, cmd):
+    return (["mpirun", "-np", str(ranks), "--oversubscribe"] + cmd) if ranks > 1 else cmd
+
+
+def run_step42(program, level, ranks):
+    work = tempfile.mkdtemp()
+    with open(os.path.join(work, "run.prm"), "w") as f:
+        f.write("set polynomial degree = 1\n"
+                f"set number of initial refinements = {level}\n"
+                "set number of cycles = 1\nset refinement strategy = global\n"
+                "set obstacle = sphere\nset output directory = out\n")
+    os.makedirs(os.path.join(work, "out"), exist_ok=True)
+    out, wall, _ = timed(mpi(ranks, [program, "run.prm"]), work)
+    force = float(re.findall(r"Contact force = (\S+)", out)[-1])
+    dofs = int(re.findall(r"Number of degrees of freedom: (\d+)", out)[-1])
+    rss = max(int(m) for m in re.findall(r"resident in kB: \d+ (\d+)", out)) / 1024.
+    newton = len(re.findall(r"Newton iteration", out))
+    return {"dofs": dofs, "force": force, "wall": wall, "memory": rss, "steps": newton}
+
+
+def run_dualcontact(build, level, ranks):
+    out_dir = tempfile.mkdtemp()
+    cmd = [os.path.join(build, "dualcontact"), "--output", out_dir,
+           "--set", f"Body/Finite element/Global refinements={level}",
+           "--set", "Body/Finite element/Local refinements=0",
+           "--set", "Output/Write VTU=false", os.path.join(TOP, "prm", "step42_cube.prm")]
+    _, wall, _ = timed(mpi(ranks, cmd), TOP)
+    s = summary_file.load(os.path.join(out_dir, "summary.json"))
+    return {"dofs": s["dofs"], "force": s["total_force"], "wall": wall,
+            "memory": s["peak_memory_mb"], "steps": s["iterations"]}
+
+
+def limit(forces):
+    f1, f2, f3 = forces[-3:]
+    ratio = (f2 - f1) / (f3 - f2) if f3 != f2 else math.inf
+    order = math.log2(abs(ratio)) if abs(ratio) > 1 else 1.0
+    return f3 + (f3 - f2) / (2 ** order - 1), order
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("build", nargs="?", default=os.path.join(TOP, "build"))
+    parser.add_argument("--levels", type=int, nargs="+", default=[3, 4, 5])
+    parser.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
+    args = parser.parse_args()
+    program = build_step42(os.path.abspath(args.build))
+    results = {}
+    for ranks in args.ranks:
+        for level in args.levels:
+            for name, run in (("step-42", lambda: run_step42(program, level, ranks)),
+                              ("dualcontact", lambda: run_dualcontact(args.build, level, ranks))):
+                r = run()
+                results[(name, ranks, level)] = r
+                print(f"{name:12s} ranks {ranks} level {level}: {r['dofs']} dofs, force "
+                      f"{r['force']:.6g}, {r['wall']:.3g} s, {r['memory']:.0f} MB, "
+                      f"{r['steps']} iterations", flush=True)
+    lines = ["# dualcontact against deal.II's step-42", "",
+             f"Made by `tools/benchmark_step42.py` on {platform.node()} ({os.cpu_count()} cores). "
+             "step-42's scene made elastic (yield stress 1e10, no graphical output): the unit "
+             "cube, base fixed, sides held in the contact plane, a sphere R = 0.6 pressed "
+             "0.01, E = 200000, nu = 0.3, Q1 on 2^L cells per side, global refinement. "
+             "step-42 solves by a primal-dual active set (Newton) step with its AMG rebuilt "
+             "at every step; dualcontact by its dual iteration (prm/step42_cube.prm: "
+             "conjugate gradients, relative tolerance 1e-6). Wall: the whole process. "
+             "'iterations': Newton steps of step-42, "
+             "dual iterations of dualcontact. The error is against the limit extrapolated "
+             "from the three finest levels of the same program.", "",
+             "| ranks | L | dofs | step-42 force | dualcontact force | step-42 s | dualcontact s | "
+             "time ratio | step-42 MB | dualcontact MB | iterations (step-42 / dualcontact) | "
+             "error step-42 | error dualcontact |",
+             "|" + "---|" * 13]
+    for ranks in args.ranks:
+        limits = {}
+        for name in ("step-42", "dualcontact"):
+            forces = [results[(name, ranks, level)]["force"] for level in args.levels]
+            limits[name] = limit(forces)[0] if len(forces) >= 3 else forces[-1]
+        for level in args.levels:
+            a, b = results[("step-42", ranks, level)], results[("dualcontact", ranks, level)]
+            lines.append(f"| {ranks} | {level} | {a['dofs']} | {a['force']:.6g} | {b['force']:.6g} | "
+                         f"{a['wall']:.3g} | {b['wall']:.3g} | {b['wall'] / a['wall']:.2f} | "
+                         f"{a['memory']:.0f} | {b['memory']:.0f} | {a['steps']} / {b['steps']} | "
+                         f"{a['force'] / limits['step-42'] - 1:+.2e} | "
+                         f"{b['force'] / limits['dualcontact'] - 1:+.2e} |")
+    coarse_limit = limit([results[("dualcontact", args.ranks[0], l)]["force"] for l in args.levels])[0]
+    agree = max(abs(results[("dualcontact", r, l)]["force"] / results[("step-42", r, l)]["force"] - 1)
+                for r in args.ranks for l in args.levels)
+    finest = args.levels[-1]
+    lines += ["", f"- The two programs' forces agree to {agree:.1e} (relative) on every mesh and "
+              "rank count: the scene, its boundary conditions and the contact answer are "
+              "step-42's."]
+    for ranks in args.ranks:
+        a, b = results[("step-42", ranks, finest)], results[("dualcontact", ranks, finest)]
+        lines.append(f"- {ranks} rank(s), L = {finest} ({a['dofs']} dofs): dualcontact takes "
+                     f"{b['wall'] / a['wall']:.2f} times step-42's time and {b['memory'] / a['memory']:.2f} "
+                     f"times its memory, in {b['steps']} dual iterations against {a['steps']} Newton steps.")
+    lines += ["- The target of issue 8 (3 times faster than step-42 at the same mesh) is not "
+              "met: each dual iteration is an elastic solve and their number grows with the "
+              "mesh, where step-42's active set settles in a few Newton steps. A semismooth "
+              "Newton step or a Green's-function preconditioner for the dual are the routes.",
+              "- Memory: step-42's is the resident set it prints after its cycle, "
+              "dualcontact's the peak resident set (VmHWM) of rank 0.",
+              "- The extrapolated limit is rough while the coarsest level is far from the "
+              f"asymptotic range (L = {args.levels[0]}: "
+              f"{results[('dualcontact', args.ranks[0], args.levels[0])]['force'] / coarse_limit - 1:+.0%}).", ""]
+    with open(os.path.join(TOP, "doc", "benchmark_step42.md"), "w") as f:
+        f.write("\n".join(lines))
+    print("\n".join(lines))
+    print("wrote doc/benchmark_step42.md")
+
+
+if __name__ == "__main__":
+    main()
