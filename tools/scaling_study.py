@@ -1,0 +1,78 @@
+#!/usr/bin/python3
+"""Time and memory against unknowns, both engines, with fitted exponents (doc/scaling.md).
+
+  scaling_study.py [BUILD_DIR]
+
+The half-space: the paper's ball (prm/ball_halfspace.prm) on M = 32 ... 1024,
+conjugate gradients, relative tolerance 1e-8. The FEM: the ball on a block
+(prm/ball_block.prm, Q1, dual, conjugate gradients, relative tolerance 1e-6)
+at 2 ... 5 global refinements. One rank. Each row: unknowns, iterations,
+operator applications, the contact solve's and the whole run's wall time,
+the peak resident memory; then the least-squares exponent p of
+time ~ n^p and memory ~ n^p over the rows (memory above the process's own
+floor, the smallest run's).
+"""
+import math
+import os
+import platform
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import dualcontact_runs  # noqa: E402
+
+TOP = dualcontact_runs.TOP
+
+
+def fit(xs, ys):
+    """The slope of log y against log x (least squares)."""
+    lx, ly = [math.log(x) for x in xs], [math.log(max(y, 1e-12)) for y in ys]
+    mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
+    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
+
+
+def sweep(build, scene, key, levels, settings, unknowns, lines, title):
+    lines += [f"## {title}", "",
+              "| unknowns | iterations | operator applications | contact solve s | run s | peak MB |",
+              "|---|---|---|---|---|---|"]
+    rows = []
+    for level in levels:
+        s = dualcontact_runs.run(build, scene, dict(settings, **{key: level}))
+        rows.append((s[unknowns], s["iterations"], s["operator_applications"],
+                     s["contact_solve_seconds"], s["wall_seconds"], s["peak_memory_mb"]))
+        lines.append("| " + " | ".join(f"{v:.4g}" if isinstance(v, float) else str(v) for v in rows[-1]) + " |")
+        print(lines[-1], flush=True)
+    n = [r[0] for r in rows]
+    floor = min(r[5] for r in rows)
+    fine = [r for r in rows if r[5] - floor > 0.1 * floor] or rows[-2:]
+    lines += ["", f"Fitted exponents over the rows: contact solve time ~ n^{fit(n, [r[3] for r in rows]):.2f}, "
+              f"iterations ~ n^{fit(n, [r[1] for r in rows]):.2f}, "
+              f"memory above the smallest run's {floor:.0f} MB ~ n^"
+              f"{fit([r[0] for r in fine], [r[5] - floor + 1e-9 for r in fine]):.2f} "
+              f"(over the {len(fine)} rows where it is more than a tenth of that).", ""]
+    return rows
+
+
+def main():
+    build = sys.argv[1] if len(sys.argv) > 1 else os.path.join(TOP, "build")
+    lines = ["# Scaling: time and memory against unknowns", "",
+             f"Made by `tools/scaling_study.py` on {platform.node()} ({os.cpu_count()} cores, one "
+             "rank). Unknowns: grid cells (half-space) or displacement dofs (FEM).", ""]
+    rows = sweep(build, "ball_halfspace.prm", "Body/Half-space/Grid cells per side", (32, 64, 128, 256, 512, 1024),
+          {"Solver/Scheme": "conjugate gradient", "Solver/Tolerance": 1e-8,
+           "Solver/Tolerance meaning": "relative", "Solver/Maximum iterations": 100000},
+          "contact_points", lines, "Half-space, the paper's ball, conjugate gradients")
+    by_m = {round(math.sqrt(r[0])): r for r in rows}
+    lines += [f"Against issue 8's targets for the half-space: M = 256 to 1e-8 relative in "
+              f"{by_m[256][3]:.3g} s (target 0.3 s), M = 1024 in {by_m[1024][3]:.3g} s (target 5 s), "
+              f"at most {max(r[1] for r in rows)} iterations (target 150).", ""]
+    sweep(build, "ball_block.prm", "Body/Finite element/Global refinements", (2, 3, 4, 5),
+          {"Solver/Scheme": "conjugate gradient", "Solver/Tolerance": 1e-6,
+           "Solver/Tolerance meaning": "relative"},
+          "dofs", lines, "FEM ball on a block, Q1 dual, conjugate gradients")
+    with open(os.path.join(TOP, "doc", "scaling.md"), "w") as f:
+        f.write("\n".join(lines))
+    print("wrote doc/scaling.md")
+
+
+if __name__ == "__main__":
+    main()
