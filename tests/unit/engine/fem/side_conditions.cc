@@ -5,43 +5,28 @@
 // represent exactly. With free sides the base's grip makes the sinking
 // uneven: the option changes the answer.
 
-#include <dualcontact/engine/fem/surface_operator.h>
-#include <dualcontact/parameters/scene.h>
-
 #include <deal.II/base/mpi.h>
 
+#include <algorithm>
+
 #include "../../check.h"
+#include "block_body.h"
 
 using namespace dualcontact;
 
 namespace
 {
-  /** The normal displacements of S_c under a uniform pressure 1, and the node count. */
+  /** The normal displacements of S_c under a uniform pressure 1. */
   Vector<double> sinking(const std::string &sides, const unsigned degree)
   {
-    ParameterHandler prm;
-    SceneParameters::declare(prm);
-    prm.enter_subsection("Body");
-    prm.set("Model", "block");
-    prm.enter_subsection("Finite element");
-    prm.set("Global refinements", "2");
-    prm.set("Local refinements", "0");
-    prm.set("Degree", std::to_string(degree));
-    prm.set("Linear solver tolerance", "1e-12");
-    prm.enter_subsection("Block");
-    prm.set("Width", "1");
-    prm.set("Height", "1");
-    prm.set("Sides", sides);
-    prm.leave_subsection();
-    prm.leave_subsection();
-    prm.leave_subsection();
-    SceneParameters scene;
-    scene.parse(prm, [](const std::string &e) { return e; });
-
-    dealii::TimerOutput timer(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
-    const EntryLocator  locate = [](const std::string &e) { return e; };
-    FemSurfaceOperator<3> body(scene.body.fe, MeshContext{"", locate, scene.body.fe.symmetry},
-                               MPI_COMM_WORLD, 1., 0.3, timer);
+    const auto made = test::block_body({{"Global refinements", "2"},
+                                        {"Local refinements", "0"},
+                                        {"Degree", std::to_string(degree)},
+                                        {"Linear solver tolerance", "1e-12"},
+                                        {"Block/Width", "1"},
+                                        {"Block/Height", "1"},
+                                        {"Block/Sides", sides}});
+    FemSurfaceOperator<3> &body = *made->body;
     SurfaceField p(body.n_points(), 1), w;
     for (unsigned k = 0; k < body.n_points(); ++k)
       p(k, 0) = -1.; // compressive (doc/conventions.md)

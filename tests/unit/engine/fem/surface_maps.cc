@@ -3,12 +3,10 @@
 // hanging nodes on S_c, and the compliance is symmetric positive definite
 // in the area-weighted inner product.
 
-#include <dualcontact/engine/fem/surface_operator.h>
-#include <dualcontact/parameters/scene.h>
-
 #include <deal.II/base/mpi.h>
 
 #include "../../check.h"
+#include "block_body.h"
 
 using namespace dualcontact;
 
@@ -16,25 +14,12 @@ namespace
 {
   void check_inverse(const unsigned local_refinements, const unsigned degree)
   {
-    ParameterHandler prm;
-    SceneParameters::declare(prm);
-    prm.enter_subsection("Body");
-    prm.set("Model", "block");
-    prm.enter_subsection("Finite element");
-    prm.set("Global refinements", "2");
-    prm.set("Local refinements", std::to_string(local_refinements));
-    prm.set("Refinement radius", "0.5");
-    prm.set("Degree", std::to_string(degree));
-    prm.set("Linear solver tolerance", "1e-12");
-    prm.leave_subsection();
-    prm.leave_subsection();
-    SceneParameters scene;
-    scene.parse(prm, [](const std::string &e) { return e; });
-
-    dealii::TimerOutput timer(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
-    const EntryLocator  locate = [](const std::string &e) { return e; };
-    FemSurfaceOperator<3> body(scene.body.fe, MeshContext{"", locate, scene.body.fe.symmetry},
-                               MPI_COMM_WORLD, 1., 0.3, timer);
+    const auto made = test::block_body({{"Global refinements", "2"},
+                                        {"Local refinements", std::to_string(local_refinements)},
+                                        {"Refinement radius", "0.5"},
+                                        {"Degree", std::to_string(degree)},
+                                        {"Linear solver tolerance", "1e-12"}});
+    FemSurfaceOperator<3> &body = *made->body;
     const unsigned n = body.n_points();
     SurfaceField   p_field(n, 1), w_field, p2_field(n, 1), w2_field;
     Vector<double> &p = p_field.values();
