@@ -157,10 +157,7 @@ def main():
         if args.verify == "closed-form":
             reference = answer["summary"]["closed_form_total_force"]
         else:
-            f1, f2, f3 = (r["value"] for r in runs[chosen:chosen + 3])
-            ratio = abs(f2 - f1) / abs(f3 - f2) if f3 != f2 else 4.0
-            order = max(math.log2(ratio), 0.5) if ratio > 1 else 1.0
-            reference = f3 + (f3 - f2) / (2 ** order - 1)
+            reference, _ = dualcontact_runs.richardson_limit([r["value"] for r in runs[chosen:chosen + 3]])
         error = abs(answer["value"] / reference - 1)
         result.update(reference=reference, error=error)
         print(f"verified against {args.verify} {reference:.10g}: error {error:.2e} "

@@ -14,11 +14,9 @@ resident memory, on 1 and 2 ranks, and each force against the limit
 extrapolated from the three finest levels of the same program.
 """
 import argparse
-import math
 import os
 import platform
 import re
-import resource
 import shutil
 import subprocess
 import sys
@@ -26,6 +24,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import dualcontact_runs  # noqa: E402
 import summary_file  # noqa: E402
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -62,13 +61,10 @@ def build_step42(build):
 
 
 def timed(cmd, cwd):
-    """Run @p cmd; (stdout, wall seconds, peak resident MB of the children)."""
-    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    """Run @p cmd; (stdout, wall seconds). Each program reports its own memory."""
     start = time.time()
     out = subprocess.run(cmd, cwd=cwd, env=ENV, check=True, capture_output=True, text=True).stdout
-    wall = time.time() - start
-    peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    return out, wall, max(peak, before) / 1024.
+    return out, time.time() - start
 
 
 def mpi(ranks, cmd):
@@ -83,7 +79,7 @@ def run_step42(program, level, ranks):
                 "set number of cycles = 1\nset refinement strategy = global\n"
                 "set obstacle = sphere\nset output directory = out\n")
     os.makedirs(os.path.join(work, "out"), exist_ok=True)
-    out, wall, _ = timed(mpi(ranks, [program, "run.prm"]), work)
+    out, wall = timed(mpi(ranks, [program, "run.prm"]), work)
     force = float(re.findall(r"Contact force = (\S+)", out)[-1])
     dofs = int(re.findall(r"Number of degrees of freedom: (\d+)", out)[-1])
     rss = max(int(m) for m in re.findall(r"resident in kB: \d+ (\d+)", out)) / 1024.
@@ -97,17 +93,10 @@ def run_dualcontact(build, level, ranks):
            "--set", f"Body/Finite element/Global refinements={level}",
            "--set", "Body/Finite element/Local refinements=0",
            "--set", "Output/Write VTU=false", os.path.join(TOP, "prm", "step42_cube.prm")]
-    _, wall, _ = timed(mpi(ranks, cmd), TOP)
+    _, wall = timed(mpi(ranks, cmd), TOP)
     s = summary_file.load(os.path.join(out_dir, "summary.json"))
     return {"dofs": s["dofs"], "force": s["total_force"], "wall": wall,
             "memory": s["peak_memory_mb"], "steps": s["iterations"]}
-
-
-def limit(forces):
-    f1, f2, f3 = forces[-3:]
-    ratio = (f2 - f1) / (f3 - f2) if f3 != f2 else math.inf
-    order = math.log2(abs(ratio)) if abs(ratio) > 1 else 1.0
-    return f3 + (f3 - f2) / (2 ** order - 1), order
 
 
 def main():
@@ -146,7 +135,7 @@ def main():
         limits = {}
         for name in ("step-42", "dualcontact"):
             forces = [results[(name, ranks, level)]["force"] for level in args.levels]
-            limits[name] = limit(forces)[0] if len(forces) >= 3 else forces[-1]
+            limits[name] = dualcontact_runs.richardson_limit(forces)[0] if len(forces) >= 3 else forces[-1]
         for level in args.levels:
             a, b = results[("step-42", ranks, level)], results[("dualcontact", ranks, level)]
             lines.append(f"| {ranks} | {level} | {a['dofs']} | {a['force']:.6g} | {b['force']:.6g} | "
@@ -154,7 +143,7 @@ def main():
                          f"{a['memory']:.0f} | {b['memory']:.0f} | {a['steps']} / {b['steps']} | "
                          f"{a['force'] / limits['step-42'] - 1:+.2e} | "
                          f"{b['force'] / limits['dualcontact'] - 1:+.2e} |")
-    coarse_limit = limit([results[("dualcontact", args.ranks[0], l)]["force"] for l in args.levels])[0]
+    coarse_limit = dualcontact_runs.richardson_limit([results[("dualcontact", args.ranks[0], l)]["force"] for l in args.levels])[0]
     agree = max(abs(results[("dualcontact", r, l)]["force"] / results[("step-42", r, l)]["force"] - 1)
                 for r in args.ranks for l in args.levels)
     finest = args.levels[-1]

@@ -1,7 +1,9 @@
 """Running dualcontact from the tools: one scene, --set overrides, a fresh
-output directory; returns the summary (and the final profile)."""
+output directory; returns the summary (and the final profile). Also the
+tools' one Richardson extrapolation."""
 import csv
 import json
+import math
 import os
 import subprocess
 import tempfile
@@ -26,3 +28,13 @@ def run(build, scene, settings, ranks=1, profile=False):
         return summary
     with open(os.path.join(out, "profile_final.csv")) as f:
         return summary, list(csv.DictReader(f))
+
+
+def richardson_limit(forces):
+    """The limit of the last three of @p forces (levels halving h) and the
+    observed order: F3 + (F3 - F2) / (2^p - 1), with p = log2 of the ratio of
+    the changes; first order where they do not yet fall monotonically."""
+    f1, f2, f3 = forces[-3:]
+    ratio = (f2 - f1) / (f3 - f2) if f3 != f2 else math.inf
+    order = math.log2(ratio) if 1 < ratio < math.inf else 1.0
+    return f3 + (f3 - f2) / (2 ** order - 1), order

@@ -76,20 +76,12 @@ def measure(cache, build, engine, level, scheme, tolerance):
     return cache[key]
 
 
-def extrapolate(forces):
-    """The limit from three levels halving h: F3 + (F3 - F2) / (2^p - 1)."""
-    f1, f2, f3 = forces
-    ratio = (f2 - f1) / (f3 - f2) if f3 != f2 else math.inf
-    order = math.log2(abs(ratio)) if ratio > 1 else 1.0  # not yet asymptotic: take first order
-    return f3 + (f3 - f2) / (2 ** order - 1), order
-
-
 def study(cache, build, engine, save):
     spec = ENGINES[engine]
     refs = [measure(cache, build, engine, level, "conjugate gradient", REFERENCE_TOLERANCE)
             for level in spec["reference"]]
     save()
-    limit, order = extrapolate([r["total_force"] for r in refs])
+    limit, order = dualcontact_runs.richardson_limit([r["total_force"] for r in refs])
     for r in refs:
         r["error"] = abs(r["total_force"] / limit - 1)
     runs = []

@@ -2,6 +2,7 @@
 #include <dualcontact/postprocess/postprocessor.h>
 
 #include <algorithm>
+#include <iostream>
 
 namespace dualcontact
 {
@@ -35,6 +36,11 @@ namespace dualcontact
         if (context.state.traction.n_points() == n)
           for (unsigned int k = 0; k < n; ++k)
             n_moving += (moving[k] = context.state.sets.in_contact(k) == primal);
+        // Up to 2 x steps operator applications (elastic solves on a FEM
+        // body): say so before a silent stretch of minutes.
+        if (context.root)
+          std::cout << "  measuring the spectrum: up to " << steps
+                    << " Lanczos steps on all points, then as many on the moving ones" << std::endl;
         const Vector<double>    &areas = context.engine.body().point_areas();
         const ExtremeEigenvalues whole = extreme_eigenvalues(*form, everywhere, areas, steps);
         const ExtremeEigenvalues moved = extreme_eigenvalues(*form, moving, areas, steps);
