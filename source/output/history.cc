@@ -35,8 +35,10 @@ namespace dualcontact
            "cells_in_contact\n";
     for (const auto &row : kept)
       out << row << '\n';
-    // The resumed run's first record repeats the checkpoint's row: keep the original.
-    skip_through = kept.empty() ? 0 : resume_at;
+    // The resumed run's first record repeats the checkpoint's row: keep the
+    // original if it was written. A stop between the checkpoint and its row
+    // leaves the row unwritten, and the resumed run then writes it.
+    skip_through = kept.empty() ? 0 : std::stoul(kept.back().substr(0, kept.back().find(',')));
     out.flush();
   }
 
