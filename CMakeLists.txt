@@ -15,8 +15,9 @@ endforeach()
 
 find_path(FFTW3_INCLUDE_DIR fftw3.h)
 find_library(FFTW3_LIBRARY fftw3)
-if(NOT FFTW3_INCLUDE_DIR OR NOT FFTW3_LIBRARY)
-  message(FATAL_ERROR "FFTW3 not found (Debian package libfftw3-dev).")
+find_library(FFTW3_THREADS_LIBRARY fftw3_threads)
+if(NOT FFTW3_INCLUDE_DIR OR NOT FFTW3_LIBRARY OR NOT FFTW3_THREADS_LIBRARY)
+  message(FATAL_ERROR "FFTW3 (with its threads library) not found (Debian package libfftw3-dev).")
 endif()
 
 # The library: every source under source/, one folder per concept
@@ -45,7 +46,7 @@ configure_file(${PROJECT_SOURCE_DIR}/source/base/version_config.h.in
 add_library(dualcontact_lib ${DUALCONTACT_SOURCES})
 target_include_directories(dualcontact_lib PUBLIC include ${FFTW3_INCLUDE_DIR}
                            PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(dualcontact_lib ${FFTW3_LIBRARY})
+target_link_libraries(dualcontact_lib ${FFTW3_THREADS_LIBRARY} ${FFTW3_LIBRARY})
 deal_ii_setup_target(dualcontact_lib)
 
 add_executable(dualcontact app/main.cc)

@@ -4,9 +4,10 @@
   scaling_study.py [BUILD_DIR]
 
 The half-space: the paper's ball (prm/ball_halfspace.prm) on M = 32 ... 1024,
-conjugate gradients, relative tolerance 1e-8. The FEM: the ball on a block
+conjugate gradients, relative tolerance 1e-8; then M = 32 ... 2048 with
+preconditioned conjugate gradients (measured FFT plans, 2 threads). The FEM: the ball on a block
 (prm/ball_block.prm, Q1, dual, conjugate gradients, relative tolerance 1e-6)
-at 2 ... 5 global refinements. One rank. Each row: unknowns, iterations,
+at 2 ... 5 global refinements, plain and preconditioned. One rank. Each row: unknowns, iterations,
 operator applications, the contact solve's and the whole run's wall time,
 the peak resident memory; then the least-squares exponent p of
 time ~ n^p and memory ~ n^p over the rows (memory above the process's own
@@ -61,14 +62,35 @@ def main():
           {"Solver/Scheme": "conjugate gradient", "Solver/Tolerance": 1e-8,
            "Solver/Tolerance meaning": "relative", "Solver/Maximum iterations": 100000},
           "contact_points", lines, "Half-space, the paper's ball, conjugate gradients")
-    by_m = {round(math.sqrt(r[0])): r for r in rows}
-    lines += [f"Against issue 8's targets for the half-space: M = 256 to 1e-8 relative in "
-              f"{by_m[256][3]:.3g} s (target 0.3 s), M = 1024 in {by_m[1024][3]:.3g} s (target 5 s), "
-              f"at most {max(r[1] for r in rows)} iterations (target 150).", ""]
+    fast = sweep(build, "ball_halfspace.prm", "Body/Half-space/Grid cells per side",
+                 (32, 64, 128, 256, 512, 1024, 2048),
+                 {"Solver/Scheme": "preconditioned conjugate gradient", "Solver/Tolerance": 1e-8,
+                  "Solver/Tolerance meaning": "relative", "Solver/Maximum iterations": 100000,
+                  "Body/Half-space/FFT planning": "measure", "Body/Half-space/FFT threads": 2},
+                 "contact_points", lines,
+                 "Half-space, the same ball, preconditioned conjugate gradients, FFTW measured plans, 2 threads")
+    lines += ["The same stopping rule and tolerance; the preconditioner is [B]'s circulant inverse "
+              "(doc/theory.md section 6). Each iteration costs three FFT pairs (the evaluation, the "
+              "line minimum, the preconditioner) against two. The plans are timed once at setup "
+              "(FFT planning = measure), which the contact solve does not include and the run does.", ""]
+    for name, table in (("conjugate gradients", rows), ("preconditioned conjugate gradients", fast)):
+        by_m = {round(math.sqrt(r[0])): r for r in table}
+        biggest = max(by_m)
+        lines += [f"Against issue 8's targets, {name}: M = 256 to 1e-8 relative in "
+                  f"{by_m[256][3]:.3g} s (target 0.3 s), M = 1024 in {by_m[1024][3]:.3g} s (target 5 s), "
+                  f"M = {biggest} at {by_m[biggest][5]:.0f} MB peak (target: M = 2048 within 2 GB), "
+                  f"at most {max(r[1] for r in table)} iterations (target 150).", ""]
     sweep(build, "ball_block.prm", "Body/Finite element/Global refinements", (2, 3, 4, 5),
           {"Solver/Scheme": "conjugate gradient", "Solver/Tolerance": 1e-6,
            "Solver/Tolerance meaning": "relative"},
           "dofs", lines, "FEM ball on a block, Q1 dual, conjugate gradients")
+    sweep(build, "ball_block.prm", "Body/Finite element/Global refinements", (2, 3, 4, 5),
+          {"Solver/Scheme": "preconditioned conjugate gradient", "Solver/Tolerance": 1e-6,
+           "Solver/Tolerance meaning": "relative"},
+          "dofs", lines, "FEM ball on a block, Q1 dual, preconditioned with the half-space compliance")
+    lines += ["The preconditioner is the half-space's compliance on the S_c nodes, its self terms "
+              "fitted to the body by one elastic solve (doc/theory.md section 7); each iteration costs "
+              "two elastic solves, as without it.", ""]
     with open(os.path.join(TOP, "doc", "scaling.md"), "w") as f:
         f.write("\n".join(lines))
     print("wrote doc/scaling.md")

@@ -58,6 +58,11 @@ namespace dualcontact
         surface.compliance(v, out);
       }
 
+      bool precondition(const SurfaceField &r, SurfaceField &z) override
+      {
+        return surface.approximate_stiffness(r, z);
+      }
+
     private:
       Vector<double>        zero;
       const Vector<double> &normal_bound() const override { return zero; }
@@ -96,6 +101,11 @@ namespace dualcontact
       {
         out.reinit(v.n_points(), v.n_components());
         surface.stiffness(v, out);
+      }
+
+      bool precondition(const SurfaceField &r, SurfaceField &z) override
+      {
+        return surface.approximate_compliance(r, z);
       }
 
     private:

@@ -1,5 +1,7 @@
 #include <dualcontact/iteration/scheme.h>
 
+#include <stdexcept>
+
 namespace dualcontact
 {
   namespace
@@ -22,14 +24,27 @@ namespace dualcontact
      * longer descends (a zero step would read as convergence). Each
      * iteration applies A once more than the driver's evaluation; no step
      * estimate is needed. Normal component only (frictionless).
+     *
+     * Preconditioned, the direction follows z = P g instead of g, P the
+     * body's approximate inverse of A cut to the free points, and beta is
+     * <g, z>'s ratio. CG's count grows like the square root of the
+     * condition number of A on the free set, which is about 1.64 M for
+     * [B] (doc/stability_spectrum.md); the circulant inverse leaves one
+     * near log M, so the count stays nearly flat (doc/theory.md sections 6
+     * and 7). It costs one approximate-inverse application per iteration.
      */
     class ConjugateGradient : public Scheme
     {
     public:
+      explicit ConjugateGradient(const bool preconditioned)
+        : preconditioned(preconditioned)
+      {}
+
       double stable_step_factor() const override { return 1.; }
       bool   monotone() const override { return false; }
       bool   uses_step() const override { return false; }
       bool   handles_friction() const override { return false; }
+      bool   needs_preconditioner() const override { return preconditioned; }
 
       void start(const SurfaceField &x) override
       {
@@ -43,24 +58,31 @@ namespace dualcontact
         const Vector<double> &bound = form.bound(), &w = form.point_areas();
         const Vector<double> &v = x.values(), &g = r.values();
         auto free = [&](const unsigned int i) { return v[i] < bound[i]; };
+        // z: the gradient on the free points, preconditioned there.
+        preconditioned_gradient(form, r, free);
+        const Vector<double> &z = search.values();
         // The direction on the free points, conjugate to the last one.
         double norm = 0;
         for (unsigned int i = 0; i < v.size(); ++i)
-          norm += free(i) ? w[i] * g[i] * g[i] : 0.;
+          norm += free(i) ? w[i] * g[i] * z[i] : 0.;
         const double beta = conjugate && previous_norm > 0 ? norm / previous_norm : 0.;
         Vector<double> &d = direction.values();
         for (unsigned int i = 0; i < v.size(); ++i)
-          d[i] = free(i) ? -g[i] + beta * d[i] : 0.;
+          d[i] = free(i) ? -z[i] + beta * d[i] : 0.;
         previous_norm = norm;
         double tau    = line_minimum(form, g, free);
         if (!(tau > 0) && beta > 0)
           {
             // The projection broke the conjugacy so far that the direction
-            // no longer descends: restart from steepest descent.
+            // no longer descends: restart from (preconditioned) steepest descent.
             for (unsigned int i = 0; i < v.size(); ++i)
-              d[i] = free(i) ? -g[i] : 0.;
+              d[i] = free(i) ? -z[i] : 0.;
             tau = line_minimum(form, g, free);
           }
+        // A point pulled off the bound steps along -g; preconditioned, g is
+        // scaled to z's size (P's mean gain on the free points), so that the
+        // step has the units of x.
+        double pull_scale = 1;
         if (!(tau > 0))
           {
             // Nothing free to step on (no contact at all in the primal form):
@@ -71,6 +93,13 @@ namespace dualcontact
               d[i] = moves(i) ? -g[i] : 0.;
             tau = line_minimum(form, g, moves);
           }
+        else if (preconditioned)
+          {
+            double plain = 0;
+            for (unsigned int i = 0; i < v.size(); ++i)
+              plain += free(i) ? w[i] * g[i] * g[i] : 0.;
+            pull_scale = plain > 0 ? norm / plain : 1.;
+          }
         x.values().add(tau, d);
         form.project(x);
         // Bound points whose residual pulls them back into the admissible
@@ -80,13 +109,38 @@ namespace dualcontact
         for (unsigned int i = 0; i < v.size(); ++i)
           if (!free(i) && g[i] > 0)
             {
-              x.values()[i] -= tau * g[i];
+              x.values()[i] -= tau * pull_scale * g[i];
               conjugate = false;
             }
         form.project(x);
       }
 
     private:
+      /**
+       * search = the residual cut to the free points, then (when
+       * preconditioned) mapped by the form's approximate inverse and cut
+       * again: z = R P R^T g keeps P's symmetry on the free set.
+       */
+      template <typename Predicate>
+      void preconditioned_gradient(Formulation &form, const SurfaceField &r, const Predicate &free)
+      {
+        cut = r;
+        for (unsigned int i = 0; i < cut.values().size(); ++i)
+          if (!free(i))
+            cut.values()[i] = 0;
+        if (!preconditioned)
+          {
+            search = cut;
+            return;
+          }
+        if (!form.precondition(cut, search))
+          throw std::logic_error("preconditioned conjugate gradients on a body without a "
+                                 "preconditioner (the scene check should have refused it)");
+        for (unsigned int i = 0; i < search.values().size(); ++i)
+          if (!free(i))
+            search.values()[i] = 0;
+      }
+
       /** tau minimising the quadratic along the direction, over the points @p on. */
       template <typename Predicate>
       double line_minimum(Formulation &form, const Vector<double> &g, const Predicate &on)
@@ -100,7 +154,8 @@ namespace dualcontact
         return curvature > 0 ? along / curvature : 0.;
       }
 
-      SurfaceField direction, image;
+      const bool   preconditioned;
+      SurfaceField direction, image, cut, search;
       double       previous_norm = 1;
       bool         conjugate     = false;
     };
@@ -113,7 +168,14 @@ namespace dualcontact
                   "conjugate step with the exact line minimum on the free points, "
                   "no step estimate, two operator applications per iteration, "
                   "without friction",
-                  [] { return std::make_unique<ConjugateGradient>(); },
+                  [] { return std::make_unique<ConjugateGradient>(false); },
+                  {}});
+    registry.add({"preconditioned conjugate gradient",
+                  "the same, the gradient mapped by the body's known approximate "
+                  "inverse: on the half-space [B]'s circulant inverse (primal) or [B] "
+                  "(dual), on a finite 3D body's dual the half-space's compliance on "
+                  "S_c; iterations nearly flat in the mesh, without friction",
+                  [] { return std::make_unique<ConjugateGradient>(true); },
                   {}});
   }
 } // namespace dualcontact

@@ -43,6 +43,7 @@ namespace dualcontact
       {"operator_applications", "solver", "count", "applications of the body's Green's operator (FEM: elastic solves through the surface operator)"},
       {"linear_solver", "solver", "text", "the FEM linear solver"},
       {"elastic_solves", "solver", "count", "FEM elastic solves, the step estimate's included"},
+      {"green_self_factor", "solver", "[-]", "FEM dual preconditioned with the half-space compliance: its self terms' factor, fitted to the body (doc/theory.md section 7; 0 when unused)"},
       {"linear_iterations", "solver", "count", "linear solver iterations over all elastic solves"},
       {"cg_iterations", "solver", "count", "conjugate-gradient iterations of the half-space dual (inverse of [B])"},
       {"rolling_steps", "solver", "count", "rolling steps (marching method)"},

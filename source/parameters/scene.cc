@@ -27,6 +27,13 @@ namespace dualcontact
     const bool friction = contact.law->n_components() > 1;
     require(!friction || scheme_registry().create(solver.scheme)->handles_friction(), locate,
             "Solver/Scheme", "the scheme '" + solver.scheme + "' does not handle friction");
+    require(!scheme_registry().create(solver.scheme)->needs_preconditioner() ||
+              body.engine == Engine::half_space ||
+              (contact.algorithm == Algorithm::dual && body.fe.dimension == 3),
+            locate, "Solver/Scheme",
+            "the scheme '" + solver.scheme +
+              "' needs a preconditioner: the half-space has one for either form, a "
+              "finite body for the dual form in 3D (use 'conjugate gradient')");
     require(!friction || contact.algorithm == Algorithm::primal, locate, "Contact/Algorithm",
             "the contact law '" + contact.law_name +
               "' needs the primal algorithm (the dual form prescribes the normal "

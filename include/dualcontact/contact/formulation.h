@@ -40,6 +40,13 @@ namespace dualcontact
     /** @brief The linear part of r, for the step-size estimate. */
     virtual void apply_linear(const SurfaceField &v, SurfaceField &out) = 0;
 
+    /**
+     * @brief z ~ (the linear part)^{-1} r, cheaply (the body's approximate
+     * stiffness for the primal form, its approximate compliance for the
+     * dual); false when the body offers none.
+     */
+    virtual bool precondition(const SurfaceField &r, SurfaceField &z) = 0;
+
     /** @brief x onto the admissible set: the law's projection with this form's bound. */
     void project(SurfaceField &x) const { law.project(x, normal_bound()); }
 

@@ -44,6 +44,18 @@ namespace dualcontact
      */
     virtual void stiffness(const SurfaceField &u, SurfaceField &t) = 0;
 
+    /**
+     * @brief t ~ stiffness(u), cheaply: the preconditioner of the primal
+     * form's conjugate gradients. Symmetric positive definite in the
+     * area-weighted product, and spectrally close to the stiffness on any
+     * subset of the points (the free set the gradient is cut to). False,
+     * and @p t untouched, when the body has none.
+     */
+    virtual bool approximate_stiffness(const SurfaceField &, SurfaceField &) { return false; }
+
+    /** @brief u ~ compliance(t), cheaply: the same for the dual form. */
+    virtual bool approximate_compliance(const SurfaceField &, SurfaceField &) { return false; }
+
     /** @brief Area of each contact point's share of S_c [L^2]. */
     virtual const Vector<double> &point_areas() const = 0;
 

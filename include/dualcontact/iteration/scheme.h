@@ -47,6 +47,9 @@ namespace dualcontact
      */
     virtual bool handles_unsymmetric() const { return false; }
 
+    /** @brief Whether it needs the form's precondition() (Formulation). */
+    virtual bool needs_preconditioner() const { return false; }
+
     /** @brief Begin a run at @p x (forgets any momentum). */
     virtual void start(const SurfaceField &x) = 0;
 

@@ -140,6 +140,7 @@ namespace dualcontact
         summary.add("solve_seconds", section_seconds(timer, "fem: elastic solves"));
         summary.add("first_solve_seconds", s.first_solve_seconds);
         summary.add("elastic_solves", long(s.n_solves));
+        summary.add("green_self_factor", fem->green_self_factor());
         summary.add("linear_iterations", long(s.linear_iterations));
         summary.add("symmetry_factor", symmetry);
       }

@@ -3,6 +3,9 @@
 
 #include <deal.II/base/timer.h>
 
+#include <algorithm>
+#include <random>
+
 namespace dualcontact
 {
   using namespace dealii;
@@ -28,6 +31,8 @@ namespace dualcontact
                                               const MeshContext &context, MPI_Comm comm,
                                               const double G, const double nu, TimerOutput &timer)
     : parameters(parameters)
+    , shear_modulus(G)
+    , poisson_ratio(nu)
     , timer(timer)
     , space(parameters, context, comm, G, nu)
     , constraints(space)
@@ -45,7 +50,7 @@ namespace dualcontact
       kept.push_back(directions[k]);
     directions = kept;
     contact_surface.restrict_to(keep);
-    dual.reset(), primal.reset();
+    dual.reset(), primal.reset(), green.reset();
     if (space.simplex && space.fe.degree > 1)
       mass = std::make_unique<SurfaceMass<dim>>(space, contact_surface);
   }
@@ -169,6 +174,51 @@ namespace dualcontact
   {
     write_volume_fields(space, contact_surface, last_solution, {pressure, gap, contact}, directory,
                         stem);
+  }
+
+  template <int dim>
+  bool FemSurfaceOperator<dim>::approximate_compliance(const SurfaceField &t, SurfaceField &u)
+  {
+    if (dim != 3 || t.n_components() != 1)
+      return false;
+    if (!green)
+      make_green();
+    u.reinit(t.n_points(), 1);
+    green->apply(t.values(), u.values());
+    return true;
+  }
+
+  template <int dim>
+  void FemSurfaceOperator<dim>::make_green()
+  {
+    green = std::make_unique<HalfSpaceCompliance>(
+      contact_surface.points(), contact_surface.areas(), contact_surface.owned_points(),
+      parameters.symmetry, shear_modulus, poisson_ratio,
+      [this](const Vector<double> &mine) { return contact_surface.gather(mine); });
+    // The self terms fitted to the body (HalfSpaceCompliance::set_self_factor):
+    // one stiffness solve of a fixed pseudo-random field w, whose energy sits
+    // at the element scale, and the factor that makes <t, G t> = <t, w>
+    // (= <t, K^-1 t>) for t = K w, in the area-weighted product. The same
+    // field on every rank; the factor is kept within [1, 10].
+    const unsigned int n = n_points();
+    SurfaceField       w(n, 1), t(n, 1);
+    std::mt19937       random(20261215);
+    for (double &v : w.values())
+      v = std::uniform_real_distribution<double>(-1, 1)(random);
+    stiffness(w, t);
+    Vector<double> off, whole;
+    green->set_self_factor(0);
+    green->apply(t.values(), off);
+    green->set_self_factor(1);
+    green->apply(t.values(), whole);
+    double body = 0, far = 0, own = 0;
+    for (unsigned int k = 0; k < n; ++k)
+      {
+        const double a = point_areas()[k] * t.values()[k];
+        body += a * w.values()[k], far += a * off[k], own += a * (whole[k] - off[k]);
+      }
+    self_factor = own > 0 ? std::clamp((body - far) / own, 1., 10.) : 1.;
+    green->set_self_factor(self_factor);
   }
 
   template class FemSurfaceOperator<2>;

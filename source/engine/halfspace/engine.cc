@@ -43,7 +43,8 @@ namespace dualcontact
             op = std::make_unique<HalfSpaceOperator>(grid, scene.material.shear_modulus,
                                                      scene.material.poisson_ratio, first,
                                                      scene.contact.law->n_components(), use_fft,
-                                                     scene.body.half_space.fft_planning);
+                                                     scene.body.half_space.fft_planning,
+                                                     scene.body.half_space.fft_threads);
           }
         catch (const std::bad_alloc &)
           {

@@ -5,6 +5,7 @@
 
 #include <fftw3.h>
 
+#include <algorithm>
 #include <cstring>
 
 namespace dualcontact
@@ -17,6 +18,12 @@ namespace dualcontact
   {
     unsigned int n; ///< padded size 2M
     unsigned int n_complex; ///< n * (n/2 + 1)
+    /**
+     * The forward transforms' input: the grid's values in its first M x M
+     * corner, zeros elsewhere that stay zero (r2c keeps its input), so no
+     * application clears 4 M^2 values.
+     */
+    double *padded_input = nullptr;
     /** spectrum[a * nc + b]: block (a, b), a and b local component indices. */
     std::vector<fftw_complex *> spectrum;
     double                     *real_work = nullptr;
@@ -32,10 +39,38 @@ namespace dualcontact
         fftw_free(s);
       fftw_free(sum_spectrum);
       fftw_free(real_work);
+      fftw_free(padded_input);
       if (forward)
         fftw_destroy_plan(forward);
       if (backward)
         fftw_destroy_plan(backward);
+    }
+  };
+
+  /**
+   * The normal block's circulant inverse: 1 / spectrum on the padded grid.
+   * The work arrays and plans are the convolution's when it has them (the
+   * two are never used at once), else its own (the dense path, small M).
+   */
+  struct InfluenceOperator::InverseData
+  {
+    unsigned int        n, n_complex;
+    std::vector<double> reciprocal; ///< 1 / (n^2 C-hat), the scale folded in
+    double             *real_work = nullptr;
+    double             *input     = nullptr; ///< zero outside the grid's corner
+    fftw_complex       *spectrum  = nullptr;
+    fftw_plan           forward{}, backward{};
+    bool                owns = false;
+
+    ~InverseData()
+    {
+      if (!owns)
+        return;
+      fftw_free(real_work);
+      fftw_free(input);
+      fftw_free(spectrum);
+      fftw_destroy_plan(forward);
+      fftw_destroy_plan(backward);
     }
   };
 
@@ -44,7 +79,8 @@ namespace dualcontact
                                        const double       poisson_ratio,
                                        const InfluenceComponents which,
                                        const bool         use_fft,
-                                       const FftPlanning  planning)
+                                       const FftPlanning  planning,
+                                       const unsigned int fft_threads)
     : grid(grid)
     , shear_modulus(shear_modulus)
     , poisson_ratio(poisson_ratio)
@@ -55,7 +91,7 @@ namespace dualcontact
       components = {0, 1, 2};
 
     if (use_fft)
-      setup_fft(planning);
+      setup_fft(planning, fft_threads);
     else
       dense = assemble_dense();
   }
@@ -92,12 +128,27 @@ namespace dualcontact
     if (!use_fft)
       return sizeof(double) * nc * cells * nc * cells;
     const std::size_t n = 2 * std::size_t(m), n_complex = n * (n / 2 + 1);
-    // nc^2 kernel spectra, nc traction spectra, the sum spectrum, the real work array.
-    return sizeof(fftw_complex) * n_complex * (nc * nc + nc + 1) + sizeof(double) * n * n;
+    // nc^2 kernel spectra, nc traction spectra (none for one component),
+    // the sum spectrum, the real work and input arrays.
+    return sizeof(fftw_complex) * n_complex * (nc * nc + (nc > 1 ? nc : 0) + 1) +
+           2 * sizeof(double) * n * n;
   }
 
   namespace
   {
+    /**
+     * The thread count FFTW gives the plans made next; its thread support
+     * is started once, on first use.
+     */
+    void use_fftw_threads(const unsigned int threads)
+    {
+      static bool started = false;
+      if (threads > 1 && !started)
+        started = fftw_init_threads() != 0;
+      if (started)
+        fftw_plan_with_nthreads(int(threads));
+    }
+
     /** FFTW's allocators return null when memory runs out: say so, not segfault. */
     template <typename T>
     T checked(T p)
@@ -108,23 +159,30 @@ namespace dualcontact
     }
   } // namespace
 
-  void InfluenceOperator::setup_fft(const FftPlanning planning)
+  void InfluenceOperator::setup_fft(const FftPlanning planning, const unsigned int threads)
   {
     fft              = std::make_unique<FftData>();
     const unsigned m = grid.cells_per_side(), n = 2 * m, nc = n_components();
     fft->n           = n;
     fft->n_complex   = n * (n / 2 + 1);
     fft->real_work   = checked(fftw_alloc_real(n * n));
+    fft->padded_input = checked(fftw_alloc_real(n * n));
+    std::fill(fft->padded_input, fft->padded_input + n * n, 0.);
     fft->sum_spectrum = checked(fftw_alloc_complex(fft->n_complex));
-    for (unsigned int c = 0; c < nc; ++c)
+    // One component multiplies its spectrum in place: no array of its own.
+    for (unsigned int c = 0; nc > 1 && c < nc; ++c)
       fft->traction_spectra.push_back(checked(fftw_alloc_complex(fft->n_complex)));
 
     // Plans are made once, for these arrays. FFTW_ESTIMATE keeps the result
     // independent of timing measurements (reproducible to the last bit);
     // FFTW_MEASURE times candidate plans, so their rounding may differ.
+    // MEASURE overwrites the arrays it plans on: the zeros are set after.
     const unsigned flags = planning == FftPlanning::measure ? FFTW_MEASURE : FFTW_ESTIMATE;
-    fft->forward  = checked(fftw_plan_dft_r2c_2d(n, n, fft->real_work, fft->sum_spectrum, flags));
+    use_fftw_threads(threads);
+    fft->forward  = checked(fftw_plan_dft_r2c_2d(n, n, fft->padded_input, fft->sum_spectrum, flags));
     fft->backward = checked(fftw_plan_dft_c2r_2d(n, n, fft->sum_spectrum, fft->real_work, flags));
+    use_fftw_threads(1);
+    std::fill(fft->padded_input, fft->padded_input + n * n, 0.);
 
     // Kernel of block (a, b) at offset (di, dj), stored at the circular
     // position (di mod n, dj mod n). Row-major: index (row = dj, col = di).
@@ -147,6 +205,78 @@ namespace dualcontact
         }
   }
 
+  void InfluenceOperator::setup_inverse() const
+  {
+    const unsigned int m = grid.cells_per_side();
+    inverse            = std::make_unique<InverseData>();
+    InverseData &d     = *inverse;
+    d.n                = 2 * m;
+    d.n_complex        = d.n * (d.n / 2 + 1);
+    const unsigned int n = d.n;
+    if (fft)
+      {
+        d.real_work = fft->real_work;
+        d.input     = fft->padded_input;
+        d.spectrum  = fft->sum_spectrum;
+        d.forward   = fft->forward;
+        d.backward  = fft->backward;
+      }
+    else
+      {
+        d.owns      = true;
+        d.real_work = checked(fftw_alloc_real(n * n));
+        d.input     = checked(fftw_alloc_real(n * n));
+        d.spectrum  = checked(fftw_alloc_complex(d.n_complex));
+        d.forward   = checked(fftw_plan_dft_r2c_2d(n, n, d.input, d.spectrum, FFTW_ESTIMATE));
+        std::fill(d.input, d.input + n * n, 0.);
+        d.backward  = checked(fftw_plan_dft_c2r_2d(n, n, d.spectrum, d.real_work, FFTW_ESTIMATE));
+      }
+    // The normal block's spectrum: the convolution's own when it has one
+    // (block z-z), else the kernel laid out as in setup_fft(). The
+    // kernel is even, so the spectrum is real; it is positive (a
+    // positive, decreasing kernel), the floor only guards rounding.
+    if (fft)
+      {
+        const unsigned int zz = (n_components() - 1) * (n_components() + 1);
+        std::memcpy(d.spectrum, fft->spectrum[zz], sizeof(fftw_complex) * d.n_complex);
+      }
+    else
+      {
+        const double h = grid.cell_size();
+        std::fill(d.real_work, d.real_work + n * n, 0.);
+        for (int dj = -int(m) + 1; dj < int(m); ++dj)
+          for (int di = -int(m) + 1; di < int(m); ++di)
+            d.real_work[((dj + n) % n) * n + (di + n) % n] = HalfSpaceKernels::rectangle_load(
+              2, 2, di * h, dj * h, 0.5 * h, 0.5 * h, shear_modulus, poisson_ratio);
+        fftw_execute_dft_r2c(d.forward, d.real_work, d.spectrum);
+      }
+    double largest = 0;
+    for (unsigned int q = 0; q < d.n_complex; ++q)
+      largest = std::max(largest, d.spectrum[q][0]);
+    d.reciprocal.resize(d.n_complex);
+    for (unsigned int q = 0; q < d.n_complex; ++q)
+      d.reciprocal[q] = 1. / (double(n) * n * std::max(d.spectrum[q][0], 1e-12 * largest));
+  }
+
+  void InfluenceOperator::apply_normal_inverse(Vector<double> &t, const Vector<double> &u) const
+  {
+    const unsigned int m = grid.cells_per_side(), cells = grid.n_cells();
+    AssertDimension(u.size(), cells);
+    if (!inverse)
+      setup_inverse();
+    const InverseData &d = *inverse;
+    const unsigned int n = d.n;
+    for (unsigned int j = 0; j < m; ++j)
+      std::memcpy(d.input + j * n, u.begin() + j * m, m * sizeof(double));
+    fftw_execute_dft_r2c(d.forward, d.input, d.spectrum);
+    for (unsigned int q = 0; q < d.n_complex; ++q)
+      d.spectrum[q][0] *= d.reciprocal[q], d.spectrum[q][1] *= d.reciprocal[q];
+    fftw_execute_dft_c2r(d.backward, d.spectrum, d.real_work);
+    t.reinit(cells);
+    for (unsigned int j = 0; j < m; ++j)
+      std::memcpy(t.begin() + j * m, d.real_work + j * n, m * sizeof(double));
+  }
+
   void InfluenceOperator::vmult(Vector<double> &u, const Vector<double> &t) const
   {
     const unsigned int size = n_components() * grid.n_cells();
@@ -162,14 +292,16 @@ namespace dualcontact
   {
     const unsigned int m = grid.cells_per_side(), n = fft->n, nc = n_components();
     const unsigned int cells = grid.n_cells();
+    const auto traction_spectrum = [&](const unsigned int b) {
+      return nc == 1 ? fft->sum_spectrum : fft->traction_spectra[b];
+    };
 
     for (unsigned int b = 0; b < nc; ++b)
       {
-        std::fill(fft->real_work, fft->real_work + n * n, 0.);
         for (unsigned int j = 0; j < m; ++j)
-          std::memcpy(fft->real_work + j * n, t.begin() + b * cells + j * m,
+          std::memcpy(fft->padded_input + j * n, t.begin() + b * cells + j * m,
                       m * sizeof(double));
-        fftw_execute_dft_r2c(fft->forward, fft->real_work, fft->traction_spectra[b]);
+        fftw_execute_dft_r2c(fft->forward, fft->padded_input, traction_spectrum(b));
       }
 
     const double scale = 1. / (double(n) * n);
@@ -179,7 +311,7 @@ namespace dualcontact
         for (unsigned int b = 0; b < nc; ++b)
           {
             const fftw_complex *k = fft->spectrum[a * nc + b];
-            const fftw_complex *s = fft->traction_spectra[b];
+            const fftw_complex *s = traction_spectrum(b); // may be sum itself: read first
             for (unsigned int q = 0; q < fft->n_complex; ++q)
               {
                 const double re = k[q][0] * s[q][0] - k[q][1] * s[q][1];
@@ -203,6 +335,7 @@ namespace dualcontact
       return dense.memory_consumption();
     const std::size_t complex_arrays = fft->spectrum.size() + fft->traction_spectra.size() + 1;
     return complex_arrays * fft->n_complex * sizeof(fftw_complex) +
-           std::size_t(fft->n) * fft->n * sizeof(double);
+           2 * std::size_t(fft->n) * fft->n * sizeof(double) +
+           (inverse ? inverse->reciprocal.size() * sizeof(double) : 0);
   }
 } // namespace dualcontact

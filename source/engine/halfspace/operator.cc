@@ -12,14 +12,14 @@ namespace dualcontact
                                        const double poisson_ratio,
                                        const ContactConstraint &constraint,
                                        const unsigned int n_components, const bool use_fft,
-                                       const FftPlanning planning)
+                                       const FftPlanning planning, const unsigned int fft_threads)
     : grid(grid)
     , n_field_components(n_components)
     , matrix(std::make_unique<InfluenceOperator>(
         grid, shear_modulus, poisson_ratio,
         constraint.normal_only && n_components == 1 ? InfluenceComponents::normal_only :
                                                       InfluenceComponents::all,
-        use_fft, planning))
+        use_fft, planning, fft_threads))
     , areas(grid.n_cells())
   {
     areas = grid.cell_area();
@@ -114,6 +114,24 @@ namespace dualcontact
                                   " iterations (residual " + std::to_string(control.last_value()) + ")");
       }
     cg_iterations += control.last_step();
+  }
+
+  bool HalfSpaceOperator::approximate_stiffness(const SurfaceField &u, SurfaceField &t)
+  {
+    if (u.n_components() != 1)
+      return false;
+    // The influence operator's area-free cell tractions are the field's
+    // values: the inverse acts on them directly (frames off the vertical
+    // only make it a little less close).
+    t.reinit(u.n_points(), 1);
+    matrix->apply_normal_inverse(t.values(), u.values());
+    return true;
+  }
+
+  bool HalfSpaceOperator::approximate_compliance(const SurfaceField &t, SurfaceField &u)
+  {
+    compliance(t, u);
+    return true;
   }
 
   std::array<Vector<double>, 3> HalfSpaceOperator::displacement(const SurfaceField &t) const

@@ -24,6 +24,11 @@ namespace dualcontact
                       "the last bit; measure: by timing candidate plans, about "
                       "1.6 times faster transforms at M = 512 here, whose last "
                       "bits may differ from run to run.");
+    prm.declare_entry("FFT threads", "1", dealii::Patterns::Integer(1, 64),
+                      "Threads per transform (FFTW's). Every MPI rank holds the "
+                      "whole grid, so with a rank per core keep 1; one rank on "
+                      "a 2-core machine transforms about 1.7 times faster with "
+                      "2 (doc/scaling.md). The last bits may differ from 1.");
     prm.leave_subsection();
   }
 
@@ -35,6 +40,7 @@ namespace dualcontact
     influence_application =
       influence_application_choices.parse(prm.get("Influence matrix application"));
     fft_planning = prm.get("FFT planning") == "measure" ? FftPlanning::measure : FftPlanning::estimate;
+    fft_threads  = prm.get_integer("FFT threads");
     prm.leave_subsection();
     require(grid_side > 0, locate, "Body/Half-space/Grid side length", "must be > 0");
   }

@@ -20,6 +20,7 @@
 
 #include <dualcontact/engine/fem/constraints.h>
 #include <dualcontact/engine/fem/elastic_solver.h>
+#include <dualcontact/engine/fem/halfspace_compliance.h>
 #include <dualcontact/engine/fem/surface_cells.h>
 #include <dualcontact/engine/fem/surface_mass.h>
 #include <dualcontact/engine/surface_operator.h>
@@ -46,6 +47,14 @@ namespace dualcontact
     unsigned int          max_components() const override { return 1; }
     void                  compliance(const SurfaceField &p, SurfaceField &w) override;
     void                  stiffness(const SurfaceField &w, SurfaceField &p) override;
+    /**
+     * @brief The half-space's compliance on the S_c nodes (HalfSpaceCompliance),
+     * the dual's preconditioner; 3D bodies only (the plane-strain kernel is
+     * a logarithm, not positive).
+     */
+    bool                  approximate_compliance(const SurfaceField &t, SurfaceField &u) override;
+    /** @brief The preconditioner's fitted self-term factor (0 before it is made). */
+    double green_self_factor() const { return self_factor; }
     const Vector<double> &point_areas() const override { return contact_surface.areas(); }
     Vector<double>        pointwise_pressure(const Vector<double> &nodal) const override;
 
@@ -61,6 +70,7 @@ namespace dualcontact
 
   private:
     const FiniteElementParameters            &parameters;
+    const double                              shear_modulus, poisson_ratio;
     dealii::TimerOutput                      &timer;
     FemDiscretization<dim>                    space;
     BodyConstraints<dim>                      constraints;
@@ -68,10 +78,13 @@ namespace dualcontact
     std::vector<dealii::Tensor<1, 3>>         directions;
     std::unique_ptr<SurfaceCells<dim>>        surface_cells;
     std::unique_ptr<SurfaceMass<dim>>         mass; ///< quadratic simplices only
+    std::unique_ptr<HalfSpaceCompliance>      green; ///< made on first use, for these nodes
+    double                                    self_factor = 0; ///< green's, as fitted (0: not made)
     std::unique_ptr<ElasticSystem<dim>>       dual, primal;
     dealii::TrilinosWrappers::MPI::Vector     last_solution; ///< ghosted
     SolveStatistics                           stats;
 
     void solve(ElasticSystem<dim> &system, const dealii::TrilinosWrappers::MPI::Vector &rhs);
+    void make_green();
   };
 } // namespace dualcontact

@@ -47,11 +47,14 @@ namespace dualcontact
   public:
     /**
      * @p use_fft selects the convolution path; otherwise a dense matrix of
-     * (n_components N)^2 entries is stored.
+     * (n_components N)^2 entries is stored. @p fft_threads: how many
+     * threads each transform uses (FFTW's threads; 1 on an MPI run with a
+     * rank per core).
      */
     InfluenceOperator(const SurfaceGrid &grid, double shear_modulus,
                       double poisson_ratio, InfluenceComponents components,
-                      bool use_fft, FftPlanning planning = FftPlanning::estimate);
+                      bool use_fft, FftPlanning planning = FftPlanning::estimate,
+                      unsigned int fft_threads = 1);
     ~InfluenceOperator();
 
     /** 1 (z only) or 3 (x, y, z). */
@@ -65,6 +68,19 @@ namespace dualcontact
      * entry c * N + k is component axis(c) at cell k.
      */
     void vmult(Vector<double> &u, const Vector<double> &t) const;
+
+    /**
+     * @brief t ~ B_zz^{-1} u, the normal block's approximate inverse: the
+     * same zero padding read as a 2M-periodic grid makes the block a
+     * circulant C, whose inverse the FFT applies exactly; t = E^T C^{-1} E u
+     * (E: pad, E^T: cut). B_zz = E^T C E, so this is the inverse of the
+     * whole circulant cut to the grid: symmetric positive definite, and
+     * spectrally close to B_zz^{-1} on any subset of the grid (the gap is
+     * the zero-extension's missing energy, about log M; doc/theory.md
+     * section 6). The preconditioner of the half-space conjugate gradients.
+     * Built on first use; its plans reuse the convolution's arrays.
+     */
+    void apply_normal_inverse(Vector<double> &t, const Vector<double> &u) const;
 
     /** @brief The coefficient of B for (field cell, component) from (source cell, component). */
     double coefficient(unsigned int alpha, unsigned int field_cell,
@@ -88,6 +104,7 @@ namespace dualcontact
 
   private:
     struct FftData;
+    struct InverseData;
 
     const SurfaceGrid          grid;
     const double               shear_modulus;
@@ -95,8 +112,10 @@ namespace dualcontact
     std::vector<unsigned int>  components;
     dealii::FullMatrix<double> dense;
     std::unique_ptr<FftData>   fft;
+    mutable std::unique_ptr<InverseData> inverse;
 
-    void setup_fft(FftPlanning planning);
+    void setup_fft(FftPlanning planning, unsigned int threads);
+    void setup_inverse() const;
     void vmult_fft(Vector<double> &u, const Vector<double> &t) const;
   };
 } // namespace dualcontact

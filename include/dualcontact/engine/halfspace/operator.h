@@ -27,12 +27,20 @@ namespace dualcontact
      */
     HalfSpaceOperator(const SurfaceGrid &grid, double shear_modulus, double poisson_ratio,
                       const ContactConstraint &constraint, unsigned int n_components, bool use_fft,
-                      FftPlanning planning = FftPlanning::estimate);
+                      FftPlanning planning = FftPlanning::estimate, unsigned int fft_threads = 1);
 
     unsigned int n_points() const override { return grid.n_cells(); }
     unsigned int max_components() const override { return n_field_components; }
     void         compliance(const SurfaceField &t, SurfaceField &u) override;
     void         stiffness(const SurfaceField &u, SurfaceField &t) override;
+    /**
+     * @brief The normal block's circulant inverse (InfluenceOperator::
+     * apply_normal_inverse), the normal component read as the z traction;
+     * frictionless fields only.
+     */
+    bool approximate_stiffness(const SurfaceField &u, SurfaceField &t) override;
+    /** @brief The compliance itself: one convolution, as cheap as it gets. */
+    bool approximate_compliance(const SurfaceField &t, SurfaceField &u) override;
     const Vector<double> &point_areas() const override { return areas; }
 
     /** @brief The traction directions may change with the stamp position. */

@@ -31,6 +31,7 @@ namespace dualcontact
     unsigned int         grid_cells; ///< M
     InfluenceApplication influence_application;
     FftPlanning          fft_planning;
+    unsigned int         fft_threads; ///< FFTW threads per transform
 
     /** @brief Whether [B] is applied by FFT on this grid. */
     bool use_fft() const
