@@ -123,7 +123,8 @@ def main():
              "0.01, E = 200000, nu = 0.3, Q1 on 2^L cells per side, global refinement. "
              "step-42 solves by a primal-dual active set (Newton) step with its AMG rebuilt "
              "at every step; dualcontact by its dual iteration (prm/step42_cube.prm: "
-             "conjugate gradients, relative tolerance 1e-6). Wall: the whole process. "
+             "conjugate gradients preconditioned with the half-space's compliance on S_c, "
+             "relative tolerance 1e-6). Wall: the whole process. "
              "'iterations': Newton steps of step-42, "
              "dual iterations of dualcontact. The error is against the limit extrapolated "
              "from the three finest levels of the same program.", "",
@@ -155,10 +156,12 @@ def main():
         lines.append(f"- {ranks} rank(s), L = {finest} ({a['dofs']} dofs): dualcontact takes "
                      f"{b['wall'] / a['wall']:.2f} times step-42's time and {b['memory'] / a['memory']:.2f} "
                      f"times its memory, in {b['steps']} dual iterations against {a['steps']} Newton steps.")
-    lines += ["- The target of issue 8 (3 times faster than step-42 at the same mesh) is not "
-              "met: each dual iteration is an elastic solve and their number grows with the "
-              "mesh, where step-42's active set settles in a few Newton steps. A semismooth "
-              "Newton step or a Green's-function preconditioner for the dual are the routes.",
+    ratio = max(results[("dualcontact", r, finest)]["wall"] / results[("step-42", r, finest)]["wall"]
+                for r in args.ranks)
+    lines += [f"- The target of issue 8 (3 times faster than step-42 at the same mesh) is "
+              f"{'met' if ratio <= 1 / 3 else 'not met'}: each dual iteration costs two elastic "
+              "solves (the evaluation and the line minimum), where step-42's active set "
+              "settles in a few Newton steps of one solve each (and one AMG setup each).",
               "- Memory: step-42's is the resident set it prints after its cycle, "
               "dualcontact's the peak resident set (VmHWM) of rank 0.",
               "- The extrapolated limit is rough while the coarsest level is far from the "

@@ -4,7 +4,7 @@
 #include <deal.II/base/timer.h>
 
 #include <algorithm>
-#include <random>
+#include <cmath>
 
 namespace dualcontact
 {
@@ -196,15 +196,20 @@ namespace dualcontact
       parameters.symmetry, shear_modulus, poisson_ratio,
       [this](const Vector<double> &mine) { return contact_surface.gather(mine); });
     // The self terms fitted to the body (HalfSpaceCompliance::set_self_factor):
-    // one stiffness solve of a fixed pseudo-random field w, whose energy sits
-    // at the element scale, and the factor that makes <t, G t> = <t, w>
-    // (= <t, K^-1 t>) for t = K w, in the area-weighted product. The same
-    // field on every rank; the factor is kept within [1, 10].
+    // one stiffness solve of a pseudo-random field w, whose energy sits at
+    // the element scale, and the factor that makes <t, G t> = <t, w>
+    // (= <t, K^-1 t>) for t = K w, in the area-weighted product; kept
+    // within [1, 10]. w hashes each node's position, not its index: the
+    // nodes' order follows the dof numbering, which differs between rank
+    // counts, and the fit (and so the iterations) must not.
     const unsigned int n = n_points();
     SurfaceField       w(n, 1), t(n, 1);
-    std::mt19937       random(20261215);
-    for (double &v : w.values())
-      v = std::uniform_real_distribution<double>(-1, 1)(random);
+    for (unsigned int k = 0; k < n; ++k)
+      {
+        const Point<3> &x    = contact_surface.points()[k];
+        const double    hash = std::sin(12.9898 * x[0] + 78.233 * x[1] + 37.719 * x[2]) * 43758.5453;
+        w(k, 0)              = 2 * (hash - std::floor(hash)) - 1;
+      }
     stiffness(w, t);
     Vector<double> off, whole;
     green->set_self_factor(0);
