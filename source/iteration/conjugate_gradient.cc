@@ -58,9 +58,10 @@ namespace dualcontact
         const Vector<double> &bound = form.bound(), &w = form.point_areas();
         const Vector<double> &v = x.values(), &g = r.values();
         auto free = [&](const unsigned int i) { return v[i] < bound[i]; };
-        // z: the gradient on the free points, preconditioned there.
-        preconditioned_gradient(form, r, free);
-        const Vector<double> &z = search.values();
+        // z: the gradient, preconditioned on the free points (only those are read).
+        if (preconditioned)
+          preconditioned_gradient(form, r, free);
+        const Vector<double> &z = preconditioned ? search.values() : g;
         // The direction on the free points, conjugate to the last one.
         double norm = 0;
         for (unsigned int i = 0; i < v.size(); ++i)
@@ -117,9 +118,9 @@ namespace dualcontact
 
     private:
       /**
-       * search = the residual cut to the free points, then (when
-       * preconditioned) mapped by the form's approximate inverse and cut
-       * again: z = R P R^T g keeps P's symmetry on the free set.
+       * search = the residual cut to the free points, mapped by the form's
+       * approximate inverse and cut again: z = R P R^T g keeps P's symmetry
+       * on the free set.
        */
       template <typename Predicate>
       void preconditioned_gradient(Formulation &form, const SurfaceField &r, const Predicate &free)
@@ -128,11 +129,6 @@ namespace dualcontact
         for (unsigned int i = 0; i < cut.values().size(); ++i)
           if (!free(i))
             cut.values()[i] = 0;
-        if (!preconditioned)
-          {
-            search = cut;
-            return;
-          }
         if (!form.precondition(cut, search))
           throw std::logic_error("preconditioned conjugate gradients on a body without a "
                                  "preconditioner (the scene check should have refused it)");

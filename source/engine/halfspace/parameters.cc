@@ -27,8 +27,9 @@ namespace dualcontact
     prm.declare_entry("FFT threads", "1", dealii::Patterns::Integer(1, 64),
                       "Threads per transform (FFTW's). Every MPI rank holds the "
                       "whole grid, so with a rank per core keep 1; one rank on "
-                      "a 2-core machine transforms about 1.7 times faster with "
-                      "2 (doc/scaling.md). The last bits may differ from 1.");
+                      "a 2-core machine can give each transform both cores "
+                      "(doc/scaling.md's preconditioned rows use 2). The last "
+                      "bits may differ from 1.");
     prm.leave_subsection();
   }
 
