@@ -4,12 +4,15 @@ and it reaches the reference scheme's answer on each.
 
   check_iteration_bound.py DC SCENE OUT --entry E --levels L1 L2 L3
       --scheme S --reference-scheme R --bound B0 (--per-doubling B1 | --per-level B1)
-      [--tolerance T] [--mpi N] [--set ...]
+      [--tolerance T] [--mpi N] [--solves-per-iteration F] [--set ...]
 
 Entry E takes each level; the bound at level L is B0 + B1 log2(L / L1) for
 grid sizes (Body/Half-space/Grid cells per side), B0 + B1 (L - L1) for
 refinement counts (Body/Finite element/Global refinements). The reference runs with the same
 settings; the total force and the contact area must agree to T relative.
+With --solves-per-iteration, a finite body's elastic solves, less the first
+evaluation and the preconditioner's fit, stay at most F per iteration (a
+scheme that evaluates every iterate and applies the operator once more makes 2).
 """
 import argparse
 import math
@@ -34,6 +37,7 @@ step.add_argument("--per-doubling", type=float)
 step.add_argument("--per-level", type=float)
 parser.add_argument("--tolerance", type=float, default=1e-7)
 parser.add_argument("--mpi", type=int, default=1)
+parser.add_argument("--solves-per-iteration", type=float)
 parser.add_argument("--set", action="append", default=[])
 args = parser.parse_args()
 
@@ -61,6 +65,12 @@ for level in args.levels:
           f"against {b['total_force']:.12g}")
     if not a["converged"]:
         bad.append(f"level {level}: '{args.scheme}' did not converge")
+    if args.solves_per_iteration is not None:
+        extra = a["elastic_solves"] - 2
+        print(f"  {a['elastic_solves']} elastic solves: {extra / a['iterations']:.2f} per iteration "
+              f"besides the first evaluation and the fit (at most {args.solves_per_iteration})")
+        if extra > args.solves_per_iteration * a["iterations"]:
+            bad.append(f"level {level}: {a['elastic_solves']} elastic solves in {a['iterations']} iterations")
     if a["iterations"] > bound:
         bad.append(f"level {level}: {a['iterations']} iterations, over the bound {bound:.1f}")
     for key in ("total_force", "contact_area"):

@@ -96,7 +96,7 @@ def run_dualcontact(build, level, ranks):
     _, wall = timed(mpi(ranks, cmd), TOP)
     s = summary_file.load(os.path.join(out_dir, "summary.json"))
     return {"dofs": s["dofs"], "force": s["total_force"], "wall": wall,
-            "memory": s["peak_memory_mb"], "steps": s["iterations"]}
+            "memory": s["peak_memory_mb"], "steps": s["iterations"], "solves": s["elastic_solves"]}
 
 
 def main():
@@ -155,13 +155,16 @@ def main():
         a, b = results[("step-42", ranks, finest)], results[("dualcontact", ranks, finest)]
         lines.append(f"- {ranks} rank(s), L = {finest} ({a['dofs']} dofs): dualcontact takes "
                      f"{b['wall'] / a['wall']:.2f} times step-42's time and {b['memory'] / a['memory']:.2f} "
-                     f"times its memory, in {b['steps']} dual iterations against {a['steps']} Newton steps.")
+                     f"times its memory, in {b['steps']} dual iterations ({b['solves']} elastic solves) "
+                     f"against {a['steps']} Newton steps.")
     ratio = max(results[("dualcontact", r, finest)]["wall"] / results[("step-42", r, finest)]["wall"]
                 for r in args.ranks)
     lines += [f"- The target of issue 8 (3 times faster than step-42 at the same mesh) is "
-              f"{'met' if ratio <= 1 / 3 else 'not met'}: each dual iteration costs two elastic "
-              "solves (the evaluation and the line minimum), where step-42's active set "
-              "settles in a few Newton steps of one solve each (and one AMG setup each).",
+              f"{'met' if ratio <= 1 / 3 else 'not met'}: a dual iteration costs one elastic "
+              "solve once the contact set has settled (the line minimum; the residual follows "
+              "by linearity) and two while it changes, plus the first evaluation and the "
+              "preconditioner's fit, where step-42's active set settles in a few Newton steps "
+              "of one solve each (and one AMG setup each).",
               "- Memory: step-42's is the resident set it prints after its cycle, "
               "dualcontact's the peak resident set (VmHWM) of rank 0.",
               "- The extrapolated limit is rough while the coarsest level is far from the "

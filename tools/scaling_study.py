@@ -70,8 +70,9 @@ def main():
                  "contact_points", lines,
                  "Half-space, the same ball, preconditioned conjugate gradients, FFTW measured plans, 2 threads")
     lines += ["The same stopping rule and tolerance; the preconditioner is [B]'s circulant inverse "
-              "(doc/theory.md section 6). Each iteration costs three FFT pairs (the evaluation, the "
-              "line minimum, the preconditioner) against two. The plans are timed once at setup "
+              "(doc/theory.md section 6). Each iteration costs up to three FFT pairs (the evaluation, the "
+              "line minimum, the preconditioner) against two, the evaluation skipped where the "
+              "residual follows by linearity. The plans are timed once at setup "
               "(FFT planning = measure), which the contact solve does not include and the run does.", ""]
     for name, table in (("conjugate gradients", rows), ("preconditioned conjugate gradients", fast)):
         by_m = {round(math.sqrt(r[0])): r for r in table}
@@ -89,8 +90,9 @@ def main():
            "Solver/Tolerance meaning": "relative"},
           "dofs", lines, "FEM ball on a block, Q1 dual, preconditioned with the half-space compliance")
     lines += ["The preconditioner is the half-space's compliance on the S_c nodes, its self terms "
-              "fitted to the body by one elastic solve (doc/theory.md section 7); each iteration costs "
-              "two elastic solves, as without it.", ""]
+              "fitted to the body by one elastic solve (doc/theory.md section 7); an iteration costs "
+              "one elastic solve once the contact set has settled, two while it changes (the "
+              "residual by linearity, doc/theory.md section 6), with or without it.", ""]
     with open(os.path.join(TOP, "doc", "scaling.md"), "w") as f:
         f.write("\n".join(lines))
     print("wrote doc/scaling.md")

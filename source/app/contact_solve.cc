@@ -135,7 +135,7 @@ namespace dualcontact
     const IterationResult r = run_iteration(
       *form, *scheme, monitor, outcome.step, x,
       [this](const IterationRecord &rec, const SurfaceState &state) { observe(rec, state); },
-      next_iteration);
+      next_iteration, [this](const unsigned int N) { return fields_wanted(N); });
     next_iteration += r.iterations + 1;
     return DepthSolve{total_normal_force(form->state().traction, constraint,
                                          engine.body().point_areas(), engine.symmetry_factor()),
@@ -319,11 +319,15 @@ namespace dualcontact
       }
   }
 
-  void ContactSolve::write_iteration_fields(const unsigned int iteration, const SurfaceState &state)
+  bool ContactSolve::fields_wanted(const unsigned int iteration) const
   {
     const auto &wanted = scene.output.field_iterations;
-    if (!scene.output.write_vtu || std::find(wanted.begin(), wanted.end(), iteration) == wanted.end() ||
-        !(root || engine.fields_on_every_rank()))
+    return scene.output.write_vtu && std::find(wanted.begin(), wanted.end(), iteration) != wanted.end();
+  }
+
+  void ContactSolve::write_iteration_fields(const unsigned int iteration, const SurfaceState &state)
+  {
+    if (!fields_wanted(iteration) || !(root || engine.fields_on_every_rank()))
       return;
     try
       {

@@ -1,6 +1,7 @@
 #include <dualcontact/contact/formulation.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace dualcontact
 {
@@ -53,6 +54,23 @@ namespace dualcontact
         classify(in_contact);
       }
 
+      void accept_residual(const SurfaceField &p, const SurfaceField &r) override
+      {
+        if (target_rule)
+          throw std::logic_error("a residual by linearity under a target rule (r is not affine in x)");
+        current.traction     = p;
+        current.displacement = r;
+        std::vector<bool> in_contact(n_points());
+        for (unsigned int k = 0; k < n_points(); ++k)
+          {
+            current.displacement(k, 0) += gap[k];
+            for (unsigned int j = 1; j < p.n_components(); ++j)
+              current.displacement(k, j) += tangential_target(k, j);
+            in_contact[k] = p(k, 0) < 0;
+          }
+        classify(in_contact);
+      }
+
       void apply_linear(const SurfaceField &v, SurfaceField &out) override
       {
         surface.compliance(v, out);
@@ -85,12 +103,18 @@ namespace dualcontact
 
       void evaluate(const SurfaceField &w, SurfaceField &r) override
       {
-        current.displacement = w;
         if (warm_start.n_points() != w.n_points())
           warm_start.reinit(w.n_points(), w.n_components());
         surface.stiffness(w, warm_start);
-        current.traction = warm_start;
-        r                = warm_start;
+        r = warm_start;
+        accept_residual(w, r);
+      }
+
+      void accept_residual(const SurfaceField &w, const SurfaceField &r) override
+      {
+        current.displacement = w;
+        current.traction     = r;
+        warm_start           = r; // the next evaluation's start
         std::vector<bool> in_contact(n_points());
         for (unsigned int k = 0; k < n_points(); ++k)
           in_contact[k] = w(k, 0) >= gap[k];

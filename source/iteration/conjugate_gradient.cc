@@ -22,7 +22,11 @@ namespace dualcontact
      * gradient step of the same length, and the conjugacy restarts; so
      * does it when the projection has bent the direction so far that it no
      * longer descends (a zero step would read as convergence). Each
-     * iteration applies A once more than the driver's evaluation; no step
+     * iteration applies A to the direction for the line minimum; when the
+     * step was neither cut by the bound nor joined by freed points, the new
+     * residual is r + tau A d and the driver's evaluation is skipped, so
+     * once the contact set has settled an iteration costs one application,
+     * not two (Polonsky and Keer update their gap the same way). No step
      * estimate is needed. Normal component only (frictionless).
      *
      * Preconditioned, the direction follows z = P g instead of g, P the
@@ -50,7 +54,7 @@ namespace dualcontact
       {
         direction.reinit(x.n_points(), x.n_components());
         previous_norm = 1;
-        conjugate     = false;
+        conjugate = exact_step = false;
       }
 
       void advance(Formulation &form, double, const SurfaceField &r, SurfaceField &x) override
@@ -102,6 +106,7 @@ namespace dualcontact
             pull_scale = plain > 0 ? norm / plain : 1.;
           }
         x.values().add(tau, d);
+        unprojected = x;
         form.project(x);
         // Bound points whose residual pulls them back into the admissible
         // set are freed by a gradient step of the same length; the
@@ -114,6 +119,17 @@ namespace dualcontact
               conjugate = false;
             }
         form.project(x);
+        // x moved by exactly tau d when nothing was cut or freed.
+        step_length = tau;
+        exact_step  = conjugate && x.values() == unprojected.values();
+      }
+
+      bool residual_by_linearity(SurfaceField &r) override
+      {
+        if (!exact_step)
+          return false;
+        r.values().add(step_length, image.values());
+        return true;
       }
 
     private:
@@ -151,9 +167,9 @@ namespace dualcontact
       }
 
       const bool   preconditioned;
-      SurfaceField direction, image, cut, search;
-      double       previous_norm = 1;
-      bool         conjugate     = false;
+      SurfaceField direction, image, cut, search, unprojected;
+      double       previous_norm = 1, step_length = 0;
+      bool         conjugate = false, exact_step = false;
     };
   } // namespace
 
@@ -162,8 +178,8 @@ namespace dualcontact
     registry.add({"conjugate gradient",
                   "projected conjugate gradients after Polonsky and Keer: a "
                   "conjugate step with the exact line minimum on the free points, "
-                  "no step estimate, two operator applications per iteration, "
-                  "without friction",
+                  "no step estimate, one operator application per iteration once "
+                  "the contact set has settled (two while it changes), without friction",
                   [] { return std::make_unique<ConjugateGradient>(false); },
                   {}});
     registry.add({"preconditioned conjugate gradient",

@@ -5,7 +5,8 @@ namespace dualcontact
   IterationResult run_iteration(Formulation &form, Scheme &scheme, ConvergenceMonitor &monitor,
                                 const double rho, SurfaceField &x,
                                 const IterationObserver &observe,
-                                const unsigned int       first_iteration)
+                                const unsigned int       first_iteration,
+                                const EvaluationWanted  &wants_evaluation)
   {
     SurfaceField r;
     form.evaluate(x, r);
@@ -13,12 +14,31 @@ namespace dualcontact
     scheme.start(x);
     for (unsigned int n = 1;; ++n)
       {
+        const unsigned int N = first_iteration + n;
         scheme.advance(form, rho, r, x);
-        form.evaluate(x, r);
-        const IterationRecord record = monitor.measure(first_iteration + n, form.state());
+        // A residual by linearity carries the inner solves' tolerance summed
+        // over the steps since the last evaluation, and a finite body's
+        // volume field is not updated: an iterate that may end the run, or
+        // whose fields are written, is evaluated.
+        bool predicted = scheme.residual_by_linearity(r);
+        if (predicted)
+          form.accept_residual(x, r);
+        else
+          form.evaluate(x, r);
+        IterationRecord record = monitor.measure(N, form.state());
+        if (predicted && (monitor.may_end(n, record) || (wants_evaluation && wants_evaluation(N))))
+          {
+            form.evaluate(x, r);
+            record    = monitor.measure(N, form.state());
+            predicted = false;
+          }
         observe(record, form.state());
         if (const auto verdict = monitor.judge(n, record, form.state()))
-          return *verdict;
+          {
+            if (predicted) // stopped as diverged: the final state is evaluated too
+              form.evaluate(x, r);
+            return *verdict;
+          }
       }
   }
 } // namespace dualcontact

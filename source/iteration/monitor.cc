@@ -128,6 +128,18 @@ namespace dualcontact
     return {};
   }
 
+  bool ConvergenceMonitor::converged(const IterationRecord &rec) const
+  {
+    // A change of exactly zero is a fixed point, also when the relative
+    // threshold is zero (no contact, p = 0).
+    return rec.rule_measure < rec.threshold || rec.rule_measure == 0;
+  }
+
+  bool ConvergenceMonitor::may_end(const unsigned int n, const IterationRecord &rec) const
+  {
+    return converged(rec) || n >= settings.max_iterations;
+  }
+
   std::optional<IterationResult> ConvergenceMonitor::judge(const unsigned int     n,
                                                            const IterationRecord &rec,
                                                            const SurfaceState    &state)
@@ -142,9 +154,7 @@ namespace dualcontact
         result.stop_reason = "diverged: " + *reason;
         return result;
       }
-    // A change of exactly zero is a fixed point, also when the relative
-    // threshold is zero (no contact, p = 0).
-    if (result.last_change < rec.threshold || result.last_change == 0)
+    if (converged(rec))
       {
         result.converged   = true;
         result.stop_reason = stopping_rule_choices.name(rule);

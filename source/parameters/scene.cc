@@ -38,10 +38,16 @@ namespace dualcontact
             "the contact law '" + contact.law_name +
               "' needs the primal algorithm (the dual form prescribes the normal "
               "displacement only)");
-    require(!friction || body.engine == Engine::half_space, locate, "Contact/Law",
-            "'" + contact.law_name +
-              "' is available on the half-space engine so far (a finite-element "
-              "body maps normal tractions only)");
+    const bool finite_body = body.engine == Engine::finite_element;
+    // A tangential load is odd in the symmetry plane x1 = 0 (and a
+    // coupled pressure's tangential traction need not be even in a cut model).
+    require(!friction || !finite_body || body.fe.symmetry == Symmetry::none, locate,
+            "Body/Finite element/Symmetry",
+            "must be none with the contact law '" + contact.law_name +
+              "': friction's tangential traction is not symmetric about the planes x1 = 0, x2 = 0");
+    require(!friction || !finite_body || body.fe.dimension == 3 || loading.tangential_shift[1] == 0,
+            locate, "Loading/Tangential shift x2",
+            "must be 0 in plane strain: x2 is out of the plane");
     require(friction || !loading.has_tangential_shift(), locate,
             loading.tangential_shift[0] != 0 ? "Loading/Tangential shift x1" :
                                                "Loading/Tangential shift x2",
@@ -61,7 +67,7 @@ namespace dualcontact
             locate, "Loading/Rolling/Mode",
             "kinematic rolling turns a ball: it needs Stamp/Shape = sphere or paraboloid");
 
-    if (body.engine == Engine::finite_element)
+    if (finite_body)
       // Q1/Q2 displacement elements lock as nu -> 0.5 (doc/theory.md).
       require(material.poisson_ratio < 0.5, locate, "Material/Poisson ratio",
               "must be < 0.5 for a finite-element body (incompressible "

@@ -12,7 +12,10 @@ namespace dualcontact
      * With a friction law: the tangential force, the stick and slip areas,
      * and beside them Cattaneo-Mindlin's stick radius c = a (1 - Q/(fP))^(1/3)
      * for the contact radius a and force ratio found (exact where the
-     * normal-tangential coupling vanishes, nu = 0.5).
+     * normal-tangential coupling vanishes, nu = 0.5). In plane strain the
+     * areas are lengths per unit thickness, the stick zone a strip of
+     * half-width c = stick / 2 and Cattaneo's strip c = a (1 - Q/(fP))^(1/2)
+     * (doc/friction.md).
      */
     class Friction : public Postprocessor
     {
@@ -37,8 +40,9 @@ namespace dualcontact
         const double Q     = std::hypot(force[0], force[1]);
         const double ratio = f * P > 0 ? Q / (f * P) : 0.;
         const double a     = summary.number("contact_radius");
-        const double c     = std::sqrt(stick / M_PI);
-        const double c_cm  = a * std::cbrt(1 - std::min(ratio, 1.));
+        const bool   strip = context.engine.plane_strain();
+        const double c     = strip ? stick / 2 : std::sqrt(stick / M_PI);
+        const double c_cm  = a * (strip ? std::sqrt(1 - std::min(ratio, 1.)) : std::cbrt(1 - std::min(ratio, 1.)));
         summary.add("friction_coefficient", f);
         summary.add("tangential_force_x", force[0]);
         summary.add("tangential_force_y", force[1]);
@@ -54,8 +58,8 @@ namespace dualcontact
           << std::setw(10) << format_number(force[1]) << " (x2), Q/(f P) = " << format_number(ratio, 4);
         areas_line << "stick area     " << std::setw(12) << format_number(stick) << "   slip area "
                    << format_number(slip);
-        radius << "stick radius   " << std::setw(12) << format_number(c) << "   Cattaneo-Mindlin "
-               << format_number(c_cm);
+        radius << (strip ? "stick half-width " : "stick radius   ") << std::setw(strip ? 10 : 12)
+               << format_number(c) << (strip ? "   Cattaneo " : "   Cattaneo-Mindlin ") << format_number(c_cm);
         return {q.str(), areas_line.str(), radius.str()};
       }
     };

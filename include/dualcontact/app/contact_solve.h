@@ -84,6 +84,8 @@ namespace dualcontact
     /** The longitudinal force of the current state, F_x. */
     double longitudinal_force() const;
     void   observe(const IterationRecord &record, const SurfaceState &state);
+    /** Whether Output/Field iterations asks for this iterate's fields. */
+    bool fields_wanted(unsigned int iteration) const;
     /** The fields of this iterate, if Output/Field iterations asks for them. */
     void write_iteration_fields(unsigned int iteration, const SurfaceState &state);
   };

@@ -37,6 +37,13 @@ namespace dualcontact
     /** @brief r(x), filling state() for this x. */
     virtual void evaluate(const SurfaceField &x, SurfaceField &r) = 0;
 
+    /**
+     * @brief Fill state() for @p x from its residual @p r known without an
+     * evaluation (a scheme's r + tau A d): no solve. Only where r is affine
+     * in x, that is without a target rule.
+     */
+    virtual void accept_residual(const SurfaceField &x, const SurfaceField &r) = 0;
+
     /** @brief The linear part of r, for the step-size estimate. */
     virtual void apply_linear(const SurfaceField &v, SurfaceField &out) = 0;
 

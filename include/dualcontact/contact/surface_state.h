@@ -36,6 +36,15 @@ namespace dualcontact
         v[k] = in_contact(k) ? 1. : 0.;
       return v;
     }
+
+    /** @brief 0 separated, 1 stick, 2 slip (for the field files, with friction). */
+    Vector<double> status_indicator() const
+    {
+      Vector<double> v(separated.size());
+      for (unsigned int k = 0; k < v.size(); ++k)
+        v[k] = stick.is_element(k) ? 1. : slip.is_element(k) ? 2. : 0.;
+      return v;
+    }
   };
 
   struct SurfaceState

@@ -18,11 +18,19 @@ namespace dualcontact
   using IterationObserver = std::function<void(const IterationRecord &, const SurfaceState &)>;
 
   /**
+   * @brief Whether iterate N must be evaluated (its volume fields are
+   * written), even where the scheme knows its residual by linearity.
+   */
+  using EvaluationWanted = std::function<bool(unsigned int)>;
+
+  /**
    * @brief Iterate from @p x (updated in place) with step @p rho.
    * @p first_iteration numbers the records (several runs may continue one
-   * history, as the prescribed-force loop does).
+   * history, as the prescribed-force loop does). The iterate a run ends
+   * on is always evaluated (Scheme::residual_by_linearity).
    */
   IterationResult run_iteration(Formulation &form, Scheme &scheme, ConvergenceMonitor &monitor,
                                 double rho, SurfaceField &x, const IterationObserver &observe,
-                                unsigned int first_iteration = 0);
+                                unsigned int first_iteration = 0,
+                                const EvaluationWanted &wants_evaluation = {});
 } // namespace dualcontact

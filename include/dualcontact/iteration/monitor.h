@@ -59,6 +59,13 @@ namespace dualcontact
     std::optional<IterationResult> judge(unsigned int n, const IterationRecord &record,
                                          const SurfaceState &state);
 
+    /**
+     * @brief Whether judge() would end the run on @p record by convergence
+     * or the iteration cap (not asking about divergence): the driver makes
+     * sure such an iterate's residual was evaluated, not predicted.
+     */
+    bool may_end(unsigned int n, const IterationRecord &record) const;
+
   private:
     const MonitorSettings settings;
     const bool            monotone;
@@ -69,6 +76,7 @@ namespace dualcontact
     unsigned int          without_progress = 0;
 
     double                     rule_measure(const IterationRecord &record) const;
+    bool                       converged(const IterationRecord &record) const;
     std::optional<std::string> divergence(unsigned int n, const IterationRecord &record);
   };
 } // namespace dualcontact

@@ -59,6 +59,15 @@ namespace dualcontact
      */
     virtual void advance(Formulation &form, double rho, const SurfaceField &r,
                          SurfaceField &x) = 0;
+
+    /**
+     * @brief After advance(): when x moved exactly along a direction whose
+     * image under the form's linear part the scheme has just computed,
+     * @p r <- r(x) by linearity, r + tau A d, and true; the driver then skips
+     * the evaluation (on a finite body one elastic solve). False, @p r
+     * untouched, when the projection or a freed point changed the step.
+     */
+    virtual bool residual_by_linearity(SurfaceField &) { return false; }
   };
 
   /**

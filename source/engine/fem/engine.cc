@@ -1,8 +1,10 @@
 #include <dualcontact/engine/engine.h>
 #include <dualcontact/engine/fem/surface_operator.h>
 #include <dualcontact/output/files.h>
+#include <dualcontact/output/friction_fields.h>
 
 #include <algorithm>
+#include <limits>
 #include <sstream>
 
 namespace dualcontact
@@ -30,6 +32,9 @@ namespace dualcontact
                             "the stamp cannot touch the contact surface: no point of S_c is within " +
                               std::to_string(fe.contact_zone_gap) + " of it");
         fem->restrict_contact_points(keep);
+        // Refuse a contact zone rolling cannot difference now, not after the normal solve.
+        if (scene.loading.rolling.rolls())
+          rolling_path();
         symmetry = fe.symmetry == Symmetry::quarter ? 4. : fe.symmetry == Symmetry::half ? 2. : 1.;
         if (dim == 2 && symmetry > 1)
           symmetry = 2.;
@@ -93,16 +98,91 @@ namespace dualcontact
             gap.push_back(c.gap[k]);
             deformed.push_back(c.gap[k] - state.displacement(k, 0));
           }
-        return Columns{{"x", x},   {"x3", x3},          {"pressure", pressure},
-                       {"w", w},   {"initial_gap", gap}, {"deformed_gap", deformed}};
+        Columns columns{{"x", x},   {"x3", x3},          {"pressure", pressure},
+                        {"w", w},   {"initial_gap", gap}, {"deformed_gap", deformed}};
+        // With friction, as on the half-space: the tangential traction and
+        // displacement in the contact frame.
+        for (unsigned int j = 1; j < state.traction.n_components(); ++j)
+          for (const bool traction : {true, false})
+            {
+              std::vector<double> column;
+              for (const unsigned k : line)
+                column.push_back(traction ? state.traction(k, j) : state.displacement(k, j));
+              columns.emplace_back((traction ? "traction_t" : "u_t") + std::to_string(j), column);
+            }
+        return columns;
+      }
+
+      /**
+       * Rolling differences u(x) - u(x - h e1) need each node's upstream
+       * neighbour exactly one step h away on its line x2 = const: h is the
+       * smallest node spacing along x1, and every node that has a node
+       * upstream on its line must have one at h (a uniformly refined
+       * contact zone); a node with none is at the inflow edge, its own
+       * upstream, as on the half-space grid.
+       */
+      RollingPath rolling_path() const override
+      {
+        const auto &p = fem->surface().points();
+        RollingPath path;
+        for (const auto &x : p)
+          path.position.emplace_back(x[0], x[1]);
+        const unsigned int n = p.size();
+        // The nearest node upstream on each node's line (n^2: S_c has
+        // hundreds to thousands of nodes).
+        std::vector<unsigned int> nearest(n, dealii::numbers::invalid_unsigned_int);
+        double                    extent = 0;
+        for (unsigned int k = 0; k < n; ++k)
+          extent = std::max(extent, std::abs(p[k][0]) + std::abs(p[k][1]));
+        const double same = 1e-9 * (1 + extent);
+        double       h    = std::numeric_limits<double>::max();
+        for (unsigned int k = 0; k < n; ++k)
+          {
+            for (unsigned int l = 0; l < n; ++l)
+              if (std::abs(p[l][1] - p[k][1]) < same && p[l][0] < p[k][0] - same &&
+                  (nearest[k] == dealii::numbers::invalid_unsigned_int || p[l][0] > p[nearest[k]][0]))
+                nearest[k] = l;
+            if (nearest[k] != dealii::numbers::invalid_unsigned_int)
+              h = std::min(h, p[k][0] - p[nearest[k]][0]);
+          }
+        path.step = h;
+        for (unsigned int k = 0; k < n; ++k)
+          {
+            if (nearest[k] == dealii::numbers::invalid_unsigned_int)
+              {
+                path.upstream.push_back(k);
+                continue;
+              }
+            const double d = p[k][0] - p[nearest[k]][0];
+            if (d > h * (1 + 1e-6))
+              {
+                std::ostringstream m;
+                m.precision(4);
+                m << "rolling on a finite body needs the contact nodes evenly spaced along x1 (the "
+                     "rolling step h = "
+                  << h << "): at (" << p[k][0] << ", " << p[k][1] << ") the next node upstream is " << d
+                  << " away; refine the whole contact zone alike (a Refinement radius that covers "
+                     "Contact zone gap's zone, or global refinement only)";
+                throw entry_error(locate, "Body/Finite element/Refinement radius", m.str());
+              }
+            path.upstream.push_back(nearest[k]);
+          }
+        return path;
       }
 
       std::string write_fields(const std::string &dir, const SurfaceState &state,
                                const ContactConstraint &c, const unsigned int iteration) override
       {
         const std::string stem = iteration > 0 ? iteration_stem("volume", iteration) : "volume_00";
-        fem->write_fields(dir, stem, fem->pointwise_pressure(state.pressure()), c.gap,
-                          state.sets.contact_indicator());
+        Vector<double>    magnitude = fem->pointwise_pressure(state.pressure());
+        for (auto &v : magnitude)
+          v = 0. - v;
+        const Vector<double> contact = state.sets.contact_indicator();
+        ContactPointFields   fields{{"pressure", &magnitude}, {"initial_gap", &c.gap}, {"contact", &contact}};
+        // With friction and rolling: the same names on both engines.
+        const FrictionFields friction(state);
+        friction.append_to(fields);
+        fem->write_fields(dir, stem, fields);
         return stem + ".pvtu";
       }
       bool fields_on_every_rank() const override { return true; }

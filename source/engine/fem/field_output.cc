@@ -29,7 +29,7 @@ namespace dualcontact
         std::map<types::global_dof_index, unsigned> point_of_first_dof;
         for (const auto &[k, node] : surface.relevant_nodes())
           point_of_first_dof[node.dofs[0]] = k;
-        TrilinosWrappers::MPI::Vector owned_values[3];
+        std::vector<TrilinosWrappers::MPI::Vector> owned_values(fields.size());
         for (auto &v : owned_values)
           v.reinit(owned, space.comm);
         std::vector<types::global_dof_index> vector_dofs(space.fe.n_dofs_per_cell()),
@@ -47,14 +47,12 @@ namespace dualcontact
                   const auto it        = point_of_first_dof.find(vector_dofs[i]);
                   const auto s         = scalar_dofs[base];
                   if (c == 0 && it != point_of_first_dof.end() && owned.is_element(s))
-                    {
-                      owned_values[0][s] = 0. - fields.pressure[it->second];
-                      owned_values[1][s] = fields.gap[it->second];
-                      owned_values[2][s] = fields.contact[it->second];
-                    }
+                    for (unsigned f = 0; f < fields.size(); ++f)
+                      owned_values[f][s] = (*fields[f].second)[it->second];
                 }
             }
-        for (unsigned f = 0; f < 3; ++f)
+        ghosted.resize(fields.size());
+        for (unsigned f = 0; f < fields.size(); ++f)
           {
             owned_values[f].compress(VectorOperation::insert);
             ghosted[f].reinit(owned, relevant, space.comm);
@@ -62,9 +60,9 @@ namespace dualcontact
           }
       }
 
-      std::unique_ptr<FiniteElement<dim>> fe;
-      DoFHandler<dim>                     dofs;
-      TrilinosWrappers::MPI::Vector ghosted[3]; ///< pressure magnitude, gap, contact set
+      std::unique_ptr<FiniteElement<dim>>        fe;
+      DoFHandler<dim>                            dofs;
+      std::vector<TrilinosWrappers::MPI::Vector> ghosted; ///< one per field, in its order
     };
 
     /** The stress tensor's components, then the von Mises stress, at the cell centres. */
@@ -113,9 +111,8 @@ namespace dualcontact
     std::vector<DataComponentInterpretation::DataComponentInterpretation> kinds(
       dim, DataComponentInterpretation::component_is_part_of_vector);
     data_out.add_data_vector(solution, names, DataOut<dim>::type_dof_data, kinds);
-    data_out.add_data_vector(contact.dofs, contact.ghosted[0], "pressure");
-    data_out.add_data_vector(contact.dofs, contact.ghosted[1], "initial_gap");
-    data_out.add_data_vector(contact.dofs, contact.ghosted[2], "contact");
+    for (unsigned f = 0; f < fields.size(); ++f)
+      data_out.add_data_vector(contact.dofs, contact.ghosted[f], fields[f].first);
     data_out.add_data_vector(stresses.back(), "von_mises");
     unsigned k = 0;
     for (unsigned i = 0; i < dim; ++i)

@@ -1,3 +1,4 @@
+#include <dualcontact/contact/constraint.h>
 #include <dualcontact/engine/fem/field_output.h>
 #include <dualcontact/engine/fem/surface_operator.h>
 
@@ -131,49 +132,62 @@ namespace dualcontact
   }
 
   template <int dim>
-  void FemSurfaceOperator<dim>::compliance(const SurfaceField &p_field, SurfaceField &w_field)
+  void FemSurfaceOperator<dim>::compliance(const SurfaceField &p, SurfaceField &w)
   {
-    Timer clock;
-    AssertThrow(p_field.n_components() == 1, ExcMessage("the FEM maps the normal component only"));
-    const Vector<double> &p = p_field.values();
+    Timer              clock;
+    const unsigned int n_components = p.n_components();
+    AssertThrow(n_components == 1 || n_components == 3,
+                ExcMessage("the FEM maps the normal component, or all three"));
     if (!primal)
       primal = std::make_unique<ElasticSystem<dim>>(space, constraints.without_contact(), parameters, timer);
-    // Nodal forces A_k p_k c_k: the lumped surface mass, as the dual reads them.
+    // Nodal forces A_k sum_j p_kj e_j over the contact frame (c_k, t1, t2):
+    // the lumped surface mass, as the dual reads them. In plane strain t2 is
+    // out of the plane and carries nothing.
     TrilinosWrappers::MPI::Vector        rhs(space.owned, space.comm);
     std::vector<types::global_dof_index> node_dofs(dim);
     Vector<double>                       force(dim);
     for (const unsigned k : contact_surface.owned_points())
       {
-        const auto &node = contact_surface.relevant_nodes().at(k);
+        const auto &node  = contact_surface.relevant_nodes().at(k);
+        const auto  frame = contact_frame(directions[k]);
         for (unsigned d = 0; d < dim; ++d)
           {
             node_dofs[d] = node.dofs[d];
-            force[d]     = point_areas()[k] * p[k] * component_3d<dim>(directions[k], d);
+            force[d]     = 0;
+            for (unsigned j = 0; j < n_components; ++j)
+              force[d] += point_areas()[k] * p(k, j) * component_3d<dim>(frame[j], d);
           }
         // Through the constraints: a force on a symmetry-fixed component drops out.
         primal->constraints.distribute_local_to_global(force, node_dofs, rhs);
       }
     rhs.compress(VectorOperation::add);
     solve(*primal, rhs);
-    Vector<double> mine(n_points());
+    // The displacement in the same frame, node by node, gathered component-wise.
+    w.reinit(n_points(), n_components);
+    std::vector<Vector<double>> mine(n_components, Vector<double>(n_points()));
     for (const unsigned k : contact_surface.owned_points())
-      for (unsigned d = 0; d < dim; ++d)
-        mine[k] += last_solution[contact_surface.relevant_nodes().at(k).dofs[d]] *
-                   component_3d<dim>(directions[k], d);
-    w_field.reinit(n_points(), 1);
-    w_field.values() = contact_surface.gather(mine);
+      {
+        const auto frame = contact_frame(directions[k]);
+        for (unsigned j = 0; j < n_components; ++j)
+          for (unsigned d = 0; d < dim; ++d)
+            mine[j][k] += last_solution[contact_surface.relevant_nodes().at(k).dofs[d]] *
+                          component_3d<dim>(frame[j], d);
+      }
+    for (unsigned j = 0; j < n_components; ++j)
+      {
+        const Vector<double> all = contact_surface.gather(mine[j]);
+        for (unsigned k = 0; k < n_points(); ++k)
+          w(k, j) = all[k];
+      }
     ++n_applications;
     application_seconds += clock.wall_time();
   }
 
   template <int dim>
   void FemSurfaceOperator<dim>::write_fields(const std::string &directory, const std::string &stem,
-                                             const Vector<double> &pressure,
-                                             const Vector<double> &gap,
-                                             const Vector<double> &contact) const
+                                             const ContactPointFields &fields) const
   {
-    write_volume_fields(space, contact_surface, last_solution, {pressure, gap, contact}, directory,
-                        stem);
+    write_volume_fields(space, contact_surface, last_solution, fields, directory, stem);
   }
 
   template <int dim>

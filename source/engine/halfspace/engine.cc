@@ -1,6 +1,7 @@
 #include <dualcontact/engine/engine.h>
 #include <dualcontact/engine/halfspace/operator.h>
 #include <dualcontact/output/files.h>
+#include <dualcontact/output/friction_fields.h>
 #include <dualcontact/output/surface_vtu.h>
 
 #include <deal.II/base/mpi.h>
@@ -118,26 +119,9 @@ namespace dualcontact
         fields.insert(fields.end(), {{"initial_gap", &c.gap},
                                      {"deformed_gap", &deformed},
                                      {"contact", &contact}});
-        // With friction: the tangential traction in the contact frame and
-        // the status, 0 separated, 1 stick, 2 slip.
-        std::vector<Vector<double>> friction;
-        if (state.traction.n_components() == 3)
-          {
-            friction = {state.traction.component(1), state.traction.component(2),
-                        Vector<double>(grid.n_cells())};
-            for (unsigned int k = 0; k < grid.n_cells(); ++k)
-              friction[2][k] = state.sets.stick.is_element(k) ? 1. : state.sets.slip.is_element(k) ? 2. : 0.;
-            fields.insert(fields.end(), {{"traction_t1", &friction[0]},
-                                         {"traction_t2", &friction[1]},
-                                         {"status", &friction[2]}});
-          }
-        // Rolling: the slip per unit rolling distance, v_T' / |v_c|.
-        std::vector<Vector<double>> slip;
-        if (state.rolling_slip.n_points() == grid.n_cells())
-          {
-            slip = {state.rolling_slip.component(1), state.rolling_slip.component(2)};
-            fields.insert(fields.end(), {{"slip_t1", &slip[0]}, {"slip_t2", &slip[1]}});
-          }
+        // With friction and rolling: the same names on both engines.
+        const FrictionFields friction(state);
+        friction.append_to(fields);
         const std::string name = (iteration > 0 ? iteration_stem("surface", iteration) : "surface") + ".vtu";
         write_surface_vtu(dir + "/" + name, grid, fields, vectors);
         return name;

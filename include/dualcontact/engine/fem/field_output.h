@@ -12,16 +12,18 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace dualcontact
 {
-  /** @brief Fields on the contact points, by point index. */
-  struct ContactPointFields
-  {
-    const dealii::Vector<double> &pressure; ///< the paper's sign (<= 0); written as a magnitude
-    const dealii::Vector<double> &gap;
-    const dealii::Vector<double> &contact; ///< 1 in contact, 0 elsewhere
-  };
+  /**
+   * @brief Named fields on the contact points, by point index, written as
+   * given (nodal values on S_c, zero elsewhere): the pressure's magnitude,
+   * the gap, the contact set, and with friction the tangential traction and
+   * the stick/slip status.
+   */
+  using ContactPointFields = std::vector<std::pair<std::string, const dealii::Vector<double> *>>;
 
   template <int dim>
   void write_volume_fields(const FemDiscretization<dim> &space, const ContactSurface<dim> &surface,

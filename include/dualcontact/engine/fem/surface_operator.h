@@ -11,15 +11,20 @@
  *   reaction forces r = K u at the node, turned into a pressure with the
  *   lumped surface mass A_k, give p_k = (c_k . r_k) / A_k.
  * - compliance (the primal iteration with an implicit Green's operator):
- *   nodal forces A_k p_k c_k, solve, read w_k = c_k . u(x_k).
+ *   nodal forces A_k p_k c_k, solve, read w_k = c_k . u(x_k); with
+ *   friction all three components in the contact frame (c_k, t1, t2):
+ *   forces A_k sum_j p_kj e_j, displacements e_j . u(x_k). The same
+ *   matrix and AMG: the right-hand side alone carries the tangential load.
  * Both use the same lumped surface mass, so they are exact inverses of each
  * other. Which dofs are constrained never changes, only the values: each
  * system's matrix and preconditioner is built once and reused.
- * The normal component is mapped (max_components() = 1).
+ * The stiffness maps the normal component (the dual form is frictionless),
+ * the compliance one or three (max_components() = 3).
  */
 
 #include <dualcontact/engine/fem/constraints.h>
 #include <dualcontact/engine/fem/elastic_solver.h>
+#include <dualcontact/engine/fem/field_output.h>
 #include <dualcontact/engine/fem/halfspace_compliance.h>
 #include <dualcontact/engine/fem/surface_cells.h>
 #include <dualcontact/engine/fem/surface_mass.h>
@@ -44,7 +49,7 @@ namespace dualcontact
     void set_directions(const std::vector<dealii::Tensor<1, 3>> &directions);
 
     unsigned int          n_points() const override { return contact_surface.size(); }
-    unsigned int          max_components() const override { return 1; }
+    unsigned int          max_components() const override { return 3; }
     void                  compliance(const SurfaceField &p, SurfaceField &w) override;
     void                  stiffness(const SurfaceField &w, SurfaceField &p) override;
     /**
@@ -58,10 +63,9 @@ namespace dualcontact
     const Vector<double> &point_areas() const override { return contact_surface.areas(); }
     Vector<double>        pointwise_pressure(const Vector<double> &nodal) const override;
 
-    /** @brief Volume and surface fields of the last solve as @p stem.pvtu and its pieces. */
+    /** @brief Volume fields of the last solve and @p fields on S_c as @p stem.pvtu and its pieces. */
     void write_fields(const std::string &directory, const std::string &stem,
-                      const Vector<double> &pressure, const Vector<double> &gap,
-                      const Vector<double> &contact) const;
+                      const ContactPointFields &fields) const;
 
     dealii::types::global_dof_index n_dofs() const { return space.dof_handler.n_dofs(); }
     const SolveStatistics          &statistics() const { return stats; }

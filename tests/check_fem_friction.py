@@ -1,0 +1,59 @@
+#!/usr/bin/python3
+"""Coulomb friction on a finite-element body (the primal form with the
+block's compliance in all three components).
+
+  check_fem_friction.py strip DIR
+      plane strain (prm/cattaneo_strip.prm, nu near 0.5): partial slip, and
+      the stick strip's half-width within a tenth of the contact half-width
+      a of Cattaneo's c = a (1 - Q/(fP))^(1/2)
+  check_fem_friction.py halfspace DIR HALFSPACE_DIR
+      3D (prm/cattaneo_block.prm): partial slip, the tangential force within
+      5 %, Q/(fP) within 10 % and the stick radius within 25 % of the
+      half-space engine's on the same scene (the block is finite and coarse:
+      its normal force is 10 % above the half-space's)
+
+Both: stick + slip areas make the contact area, the friction fields are in
+the volume files and the profile.
+"""
+import csv
+import os
+import sys
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+import summary_file  # noqa: E402
+
+mode, out = sys.argv[1], sys.argv[2]
+s = summary_file.load(os.path.join(out, "summary.json"))
+bad = []
+print(f"Q/(fP) = {s['tangential_force_ratio']:.4g}, stick area {s['stick_area']:.4g}, slip area "
+      f"{s['slip_area']:.4g}, stick radius {s['stick_radius']:.4g} (closed form "
+      f"{s['cattaneo_mindlin_stick_radius']:.4g}), contact radius {s['contact_radius']:.4g}")
+if abs(s["stick_area"] + s["slip_area"] - s["contact_area"]) > 1e-9 * s["contact_area"]:
+    bad.append("stick + slip areas differ from the contact area")
+if not (s["stick_area"] > 0 and s["slip_area"] > 0 and 0 < s["tangential_force_ratio"] < 1):
+    bad.append("not a partial slip")
+if mode == "strip":
+    a = s["contact_radius"]
+    if abs(s["stick_radius"] - s["cattaneo_mindlin_stick_radius"]) > 0.1 * a:
+        bad.append(f"stick half-width {s['stick_radius']} more than a/10 from Cattaneo's "
+                   f"{s['cattaneo_mindlin_stick_radius']}")
+elif mode == "halfspace":
+    h = summary_file.load(os.path.join(sys.argv[3], "summary.json"))
+    for key, tolerance in (("tangential_force_x", 0.05), ("tangential_force_ratio", 0.1),
+                           ("stick_radius", 0.25)):
+        difference = s[key] / h[key] - 1
+        print(f"{key}: {s[key]:.6g} against the half-space's {h[key]:.6g}: {difference:+.3g} "
+              f"(allowed +-{tolerance})")
+        if abs(difference) > tolerance:
+            bad.append(f"{key} {s[key]} against the half-space's {h[key]}")
+else:
+    bad.append(f"unknown mode {mode}")
+vtu = open(os.path.join(out, "volume_00.0.vtu")).read()
+for field in ("traction_t1", "traction_t2", "status"):
+    if f'Name="{field}"' not in vtu:
+        bad.append(f"volume_00.0.vtu lacks {field}")
+header = next(csv.reader(open(os.path.join(out, "profile_final.csv"))))
+for column in ("traction_t1", "u_t1"):
+    if column not in header:
+        bad.append(f"profile_final.csv lacks {column}")
+print("\n".join("FAILED: " + b for b in bad) if bad else "as expected")
+sys.exit(1 if bad else 0)
