@@ -6,6 +6,11 @@ block's compliance in all three components).
       plane strain (prm/cattaneo_strip.prm, nu near 0.5): partial slip, and
       the stick strip's half-width within a tenth of the contact half-width
       a of Cattaneo's c = a (1 - Q/(fP))^(1/2)
+  check_fem_friction.py carter DIR
+      plane-strain rolling (prm/carter_strip.prm, nu near 0.5): the stick
+      strip at the leading edge, its half-width within a/10 of Carter's
+      a' = a (1 - Q/(fP))^(1/2), slip over the trailing half, Carter's
+      creepage -f (a - a')/R for the force found within 25 % of the given
   check_fem_friction.py halfspace DIR HALFSPACE_DIR
       3D (prm/cattaneo_block.prm): partial slip, the tangential force within
       5 %, Q/(fP) within 10 % and the stick radius within 25 % of the
@@ -36,6 +41,27 @@ if mode == "strip":
     if abs(s["stick_radius"] - s["cattaneo_mindlin_stick_radius"]) > 0.1 * a:
         bad.append(f"stick half-width {s['stick_radius']} more than a/10 from Cattaneo's "
                    f"{s['cattaneo_mindlin_stick_radius']}")
+elif mode == "carter":
+    # Rolling along -x1: the material enters the contact at its upstream
+    # (leading) edge, the smallest x.
+    a = s["contact_radius"]
+    points = list(csv.DictReader(open(os.path.join(out, "surface_points.csv"))))
+    xs = sorted(float(p["x"]) for p in points)
+    h = min(b - a_ for a_, b in zip(xs, xs[1:]) if b - a_ > 1e-12)
+    contact = [float(p["x"]) for p in points if p["status"] in ("1", "2")]
+    stick = [float(p["x"]) for p in points if p["status"] == "1"]
+    print(f"contact from {min(contact):.4g} to {max(contact):.4g}, stick from {min(stick):.4g} to "
+          f"{max(stick):.4g} (node step {h:.4g}); Carter's creepage {s['carter_creepage']:.4g} for the "
+          f"creepage given {s['longitudinal_creepage']:.4g}")
+    if abs(s["stick_radius"] - s["cattaneo_mindlin_stick_radius"]) > 0.1 * a:
+        bad.append(f"stick half-width {s['stick_radius']} more than a/10 from Carter's "
+                   f"{s['cattaneo_mindlin_stick_radius']}")
+    if min(stick) - min(contact) > 1.5 * h:
+        bad.append("the stick strip does not start at the leading edge")
+    if max(contact) - max(stick) < 0.5 * a:
+        bad.append("no slip over the trailing half")
+    if abs(s["carter_creepage"] / s["longitudinal_creepage"] - 1) > 0.25:
+        bad.append(f"Carter's creepage {s['carter_creepage']} against {s['longitudinal_creepage']}")
 elif mode == "halfspace":
     h = summary_file.load(os.path.join(sys.argv[3], "summary.json"))
     for key, tolerance in (("tangential_force_x", 0.05), ("tangential_force_ratio", 0.1),

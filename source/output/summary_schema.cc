@@ -87,6 +87,7 @@ namespace dualcontact
       {"error_max_pressure", "reference", "[-]", "max_pressure / hertz_max_pressure - 1"},
       {"error_contact_radius", "reference", "[-]", "contact_radius / hertz_contact_radius - 1"},
       {"cattaneo_mindlin_stick_radius", "reference", "[L]", "c = a (1 - Q/(f P))^(1/3) (plane strain: Cattaneo's strip, a (1 - Q/(f P))^(1/2))"},
+      {"carter_creepage", "reference", "[-]", "plane-strain rolling: Carter's xi = -f (a - a') / R for the force found, a' = a (1 - |F_x|/(f P))^(1/2) (doc/rolling.md)"},
       {"kalker_linear_force_x", "reference", "[S L^2]", "Kalker's linear theory: -2 G c^2 C11 xi, with c^2 = contact_area / pi (doc/rolling.md)"},
       {"kalker_linear_force_y", "reference", "[S L^2]", "Kalker's linear theory: -2 G c^2 C22 eta"},
       {"kalker_c11", "reference", "[-]", "Kalker's C11 at the scene's nu"},

@@ -15,7 +15,8 @@ namespace dualcontact
      * normal-tangential coupling vanishes, nu = 0.5). In plane strain the
      * areas are lengths per unit thickness, the stick zone a strip of
      * half-width c = stick / 2 and Cattaneo's strip c = a (1 - Q/(fP))^(1/2)
-     * (doc/friction.md).
+     * (doc/friction.md), rolling Carter's stick strip of the same width at the
+     * leading edge (doc/rolling.md).
      */
     class Friction : public Postprocessor
     {
@@ -59,7 +60,10 @@ namespace dualcontact
         areas_line << "stick area     " << std::setw(12) << format_number(stick) << "   slip area "
                    << format_number(slip);
         radius << (strip ? "stick half-width " : "stick radius   ") << std::setw(strip ? 10 : 12)
-               << format_number(c) << (strip ? "   Cattaneo " : "   Cattaneo-Mindlin ") << format_number(c_cm);
+               << format_number(c)
+               << (!strip ? "   Cattaneo-Mindlin " :
+                   context.scene.loading.rolling.rolls() ? "   Carter " : "   Cattaneo ")
+               << format_number(c_cm);
         return {q.str(), areas_line.str(), radius.str()};
       }
     };

@@ -1,5 +1,6 @@
 #include <dualcontact/postprocess/postprocessor.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -11,7 +12,7 @@ namespace dualcontact
     /**
      * Rolling: the creepages, the creep forces as fractions of f P, the
      * steps it took, and beside them Kalker's linear theory for the contact
-     * area found; surface_points.csv with every point's status, traction
+     * area found (in plane strain Carter's creepage for the force found); surface_points.csv with every point's status, traction
      * and slip, for the stick/slip map (tools/plot_rolling.py).
      */
     class Rolling : public Postprocessor
@@ -41,10 +42,21 @@ namespace dualcontact
         summary.add("creepage_updates", long(outcome.creepage_updates));
         summary.add("creep_force_ratio_x", f * P > 0 ? Fx / (f * P) : 0.);
         summary.add("creep_force_ratio_y", f * P > 0 ? Fy / (f * P) : 0.);
-        summary.add("kalker_linear_force_x", -scale * kalker.c11 * xi);
-        summary.add("kalker_linear_force_y", -scale * kalker.c22 * rolling.lateral_creepage);
-        summary.add("kalker_c11", kalker.c11);
-        summary.add("kalker_c22", kalker.c22);
+        const bool strip = context.engine.plane_strain();
+        // Carter's creepage for the force found (plane strain: a cylinder's
+        // strip, doc/theory.md section 4), else Kalker's circular contact.
+        const double a = summary.number("contact_radius"), R = context.scene.stamp.radius;
+        const double ratio = f * P > 0 ? std::min(std::abs(Fx) / (f * P), 1.) : 0.;
+        const double carter = (Fx > 0 ? -1. : 1.) * f * a * (1 - std::sqrt(1 - ratio)) / R;
+        if (strip)
+          summary.add("carter_creepage", carter);
+        else
+          {
+            summary.add("kalker_linear_force_x", -scale * kalker.c11 * xi);
+            summary.add("kalker_linear_force_y", -scale * kalker.c22 * rolling.lateral_creepage);
+            summary.add("kalker_c11", kalker.c11);
+            summary.add("kalker_c22", kalker.c22);
+          }
         write_points(context);
         // The steps marched mean nothing for the direct method; Kalker's
         // linear force nothing for the kinematic mode, whose slip is not a
@@ -59,8 +71,12 @@ namespace dualcontact
         line << "F_x/(f P) = " << format_number(f * P > 0 ? Fx / (f * P) : 0., 4);
         if (rolling.mode == RollingMode::kinematic)
           return {line.str()};
-        kalker_line << "Kalker linear  F_x " << format_number(-scale * kalker.c11 * xi)
-                    << " (small creepage, nu = 0.5 exact)";
+        if (strip)
+          kalker_line << "Carter         creepage " << format_number(carter)
+                      << " for this F_x (stick strip at the leading edge, nu = 0.5 exact)";
+        else
+          kalker_line << "Kalker linear  F_x " << format_number(-scale * kalker.c11 * xi)
+                      << " (small creepage, nu = 0.5 exact)";
         return {line.str(), kalker_line.str()};
       }
 
