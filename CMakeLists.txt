@@ -48,6 +48,14 @@ target_include_directories(dualcontact_lib PUBLIC include ${FFTW3_INCLUDE_DIR}
                            PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(dualcontact_lib ${FFTW3_THREADS_LIBRARY} ${FFTW3_LIBRARY})
 deal_ii_setup_target(dualcontact_lib)
+# Parsing deal.II's headers is most of each file's compile time: parse the
+# ones most files include once (the unit tests reuse them too).
+target_precompile_headers(dualcontact_lib PRIVATE
+  <deal.II/base/parameter_handler.h> <deal.II/base/mpi.h> <deal.II/base/point.h>
+  <deal.II/base/quadrature_lib.h> <deal.II/lac/vector.h> <deal.II/lac/full_matrix.h>
+  <deal.II/lac/trilinos_vector.h> <deal.II/lac/affine_constraints.h>
+  <deal.II/grid/tria.h> <deal.II/dofs/dof_handler.h> <deal.II/fe/fe_values.h>
+  <map> <memory> <string> <vector>)
 
 add_executable(dualcontact app/main.cc)
 target_link_libraries(dualcontact dualcontact_lib)

@@ -26,6 +26,7 @@ foreach(source ${unit_sources})
   # For the test meshes and geometries under prm/ and tests/.
   target_compile_definitions(${target} PRIVATE DUALCONTACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   deal_ii_setup_target(${target})
+  target_precompile_headers(${target} REUSE_FROM dualcontact_lib)
   add_test(NAME ${name} COMMAND ${target})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPI_ENV}")
 endforeach()
@@ -144,5 +145,18 @@ add_test(NAME tools/accuracy_target_plane_strain
                  --set Stamp/Shape=paraboloid --set Stamp/Radius=2 --set Loading/Depth=0.02
                  --set "Material/Poisson ratio=0.2" --set "Body/Finite element/Degree=1"
                  --build $<TARGET_FILE_DIR:dualcontact> --verify finer)
+# The effect of nu < 0.5 on Cattaneo-Mindlin (doc/friction.md): the study's
+# claims on a coarse grid.
+add_test(NAME tools/cattaneo_poisson_check
+         COMMAND ${PYTHON3} ${PROJECT_SOURCE_DIR}/tools/cattaneo_poisson_study.py
+                 $<TARGET_FILE_DIR:dualcontact> --cells 32 --check)
 set_tests_properties(tools/accuracy_target_elliptic tools/accuracy_target_plane_strain
                      PROPERTIES ENVIRONMENT "${MPI_ENV}")
+
+# The longest tests first. Without a timing history (a fresh clone, as on
+# CI) ctest starts tests in the order written, and the study tests above
+# come last: one of minutes started last holds up the end of the run.
+set_tests_properties(tools/accuracy_target_plane_strain scene/rolling_block cli/tet_ranks_2
+                     cli/fem_cattaneo_two_ranks cli/tet_ranks_1 scene/cattaneo_strip
+                     cli/fem_ranks_2_gmsh_plate scene/tet_block tools/cattaneo_poisson_check
+                     PROPERTIES COST 1000)

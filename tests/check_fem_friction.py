@@ -10,7 +10,9 @@ block's compliance in all three components).
       plane-strain rolling (prm/carter_strip.prm, nu near 0.5): the stick
       strip at the leading edge, its half-width within a/10 of Carter's
       a' = a (1 - Q/(fP))^(1/2), slip over the trailing half, Carter's
-      creepage -f (a - a')/R for the force found within 25 % of the given
+      creepage -f (a - a')/R for the force found within 25 % of the given,
+      the force carried from the leading edge within 12 % of Q of Carter's
+      traction's (the normal within 5 % of P of Hertz's)
   check_fem_friction.py halfspace DIR HALFSPACE_DIR
       3D (prm/cattaneo_block.prm): partial slip, the tangential force within
       5 %, Q/(fP) within 10 % and the stick radius within 25 % of the
@@ -25,6 +27,9 @@ import os
 import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
 import summary_file  # noqa: E402
+from carter import carter_distribution_errors  # noqa: E402
+
+
 
 mode, out = sys.argv[1], sys.argv[2]
 s = summary_file.load(os.path.join(out, "summary.json"))
@@ -62,6 +67,11 @@ elif mode == "carter":
         bad.append("no slip over the trailing half")
     if abs(s["carter_creepage"] / s["longitudinal_creepage"] - 1) > 0.25:
         bad.append(f"Carter's creepage {s['carter_creepage']} against {s['longitudinal_creepage']}")
+    worst_q, worst_p = carter_distribution_errors(s, points)
+    print(f"force carried from the leading edge against Carter's: worst {100 * worst_q:.2f} % of "
+          f"Q (the normal against Hertz's: {100 * worst_p:.2f} % of P)")
+    if worst_q > 0.12 or worst_p > 0.05:
+        bad.append("the traction distribution is not Carter's")
 elif mode == "halfspace":
     h = summary_file.load(os.path.join(sys.argv[3], "summary.json"))
     for key, tolerance in (("tangential_force_x", 0.05), ("tangential_force_ratio", 0.1),

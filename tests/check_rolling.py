@@ -3,7 +3,9 @@
 
   kalker DIR x|y WITHIN       creep force within WITHIN (relative) of Kalker's
                               linear theory for the contact area found
-  kalker-rate COARSE FINE R   the fine run's error is below R times the coarse one's
+  kalker-rate COARSE FINE R [x|y]
+                              the fine run's error is below R times the coarse one's
+                              (component x unless given)
   full-slip DIR               every contact point slips, F_x = -f P to 1e-3
   free DIR                    F_x ~ 0 at a creepage found, with a central stick
                               zone and slip at both ends of the rolling diameter
@@ -46,7 +48,9 @@ def main(argv):
         if not abs(e) < float(argv[4]):
             fail(f"more than {argv[4]} from Kalker")
     elif what == "kalker-rate":
-        coarse, fine = abs(kalker_error(argv[2], "x")), abs(kalker_error(argv[3], "x"))
+        component = argv[5] if len(argv) > 5 else "x"
+        coarse = abs(kalker_error(argv[2], component))
+        fine = abs(kalker_error(argv[3], component))
         print(f"error {coarse:.3e} -> {fine:.3e}, ratio {fine / coarse:.3f}")
         if not fine < float(argv[4]) * coarse:
             fail("the error does not fall with the grid as it should")

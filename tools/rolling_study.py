@@ -1,16 +1,19 @@
 #!/usr/bin/python3
 """Steady rolling on the half-space, measured (doc/rolling.md draws on it).
 
-  rolling_study.py [BUILD_DIR] [--max-m 128]
+  rolling_study.py [BUILD_DIR] [--max-m 256]
 
 1. Iterations and time for the paper's rolling scene (prm/rolling_paper.prm)
    as M grows, for each method and scheme that can solve it.
+   The rolling block (prm/rolling_block.prm) on two finite-element meshes,
+   first order (the paper's scheme) and Anderson.
 2. The iterations at M = 16 for several eps, beside the paper's N ~ 150-200.
 3. The paper's scene under each reading of the ball's velocity, and free.
 4. The creep curve F_x/(f P) against the creepage, beside Kalker's linear
    theory and the full-slip limit (nu = 0.5, where Kalker's C11 is exact).
 5. Figures of the paper's scene: the stick/slip map, the traction along the
-   rolling diameter, and the analogue of the paper's Fig. 5.
+   rolling diameter, and the analogue of the paper's Fig. 5; and of
+   Carter's cylinder on a block (--part carter: that figure alone).
 
 Prints the tables as it goes, writes doc/benchmark_rolling.md and the PNGs
 under doc/figures/.
@@ -18,6 +21,7 @@ under doc/figures/.
 import argparse
 import csv
 import json
+import math
 import os
 import platform
 import subprocess
@@ -80,6 +84,34 @@ def speed_table(build, max_m, lines):
                          f"| {s['creep_force_ratio_x']:.4f} | {stick:.3f} | {s['exit']} |")
             print(lines[-1], flush=True)
         m *= 2
+    lines.append("")
+
+
+BLOCK = os.path.join(TOP, "prm", "rolling_block.prm")
+
+
+def fem_table(build, lines):
+    """The rolling scene on finite-element meshes: prm/rolling_block.prm with
+    the contact zone refined once less and as the scene (h = 0.0625, 0.03125)."""
+    lines += ["## Iterations and time on finite-element meshes", "",
+              "prm/rolling_block.prm (ball R = 1 pressed 0.05 into a 4 x 4 x 2 block, Q1, "
+              "nu = 0.3, f = 0.2, creepage 0.0005), direct method, eps = 1e-7; the local "
+              "refinements set the node step h on the contact zone. Each iteration is one "
+              "elastic solve of the same matrix and AMG; the elastic solves count besides "
+              "them the step's power iteration (about 30).", "",
+              "| local refinements | h | dofs | contact nodes | scheme | iterations "
+              "| elastic solves | wall s | F_x/(f P) | stick radius | exit |",
+              "|" + "---|" * 11]
+    for refinements, h in ((2, 0.0625), (3, 0.03125)):
+        for scheme in ("first order", "anderson"):
+            s, _ = run(build, BLOCK, {"Body/Finite element/Local refinements": refinements,
+                                      "Solver/Scheme": scheme,
+                                      "Solver/Maximum iterations": 20000})
+            lines.append(f"| {refinements} | {h} | {s['dofs']} | {s['contact_nodes']} "
+                         f"| {scheme} | {s['iterations']} | {s['elastic_solves']} "
+                         f"| {s['wall_seconds']:.1f} | {s['creep_force_ratio_x']:.4f} "
+                         f"| {s['stick_radius']:.4f} | {s['exit']} |")
+            print(lines[-1], flush=True)
     lines.append("")
 
 
@@ -146,6 +178,52 @@ def creep_curve(build, lines):
     fig.savefig(os.path.join(FIGURES, "rolling_creep_curve.png"), dpi=120)
 
 
+def carter_figure(build):
+    """Carter's cylinder on the block (prm/carter_strip.prm) and once more
+    refined: the force carried from the leading edge and the nodal traction
+    against Carter's; doc/rolling.md quotes the printed errors."""
+    from carter import carter_distribution_errors, carter_traction
+    scene = os.path.join(TOP, "prm", "carter_strip.prm")
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(6.4, 6.4), sharex=True)
+    for label, settings in (("scene, h = 0.0156", {}),
+                            ("refined, h = 0.0078", {"Body/Finite element/Local refinements": 5,
+                                                     "Body/Finite element/Refinement radius": 0.3})):
+        s, out = run(build, scene, settings)
+        with open(os.path.join(out, "surface_points.csv")) as f:
+            points = list(csv.DictReader(f))
+        worst_q, worst_p = carter_distribution_errors(s, points)
+        print(f"Carter, {label}: {s['contact_nodes']} contact nodes, {s['iterations']} "
+              f"iterations; force from the leading edge within {100 * worst_q:.2f} % of Q of "
+              f"Carter's, normal within {100 * worst_p:.2f} % of P of Hertz's; stick half-width "
+              f"{s['stick_radius']:.4f} (Carter {s['cattaneo_mindlin_stick_radius']:.4f}); "
+              f"Carter's creepage {s['carter_creepage']:.5f}", flush=True)
+        rows = sorted((r for r in (dict((k, float(v)) for k, v in p.items()) for p in points)
+                       if r["pressure"] > 0), key=lambda r: r["x"])
+        a, Q = s["contact_radius"], abs(s["tangential_force_x"])
+        f, P = s["friction_coefficient"], s["total_force"]
+        carried, total = [], 0.
+        for r in rows:
+            total += r["area"] * r["traction_t1"]
+            carried.append(total / Q)
+        top.step([r["x"] / a for r in rows], carried, where="post", label=label)
+        bottom.plot([r["x"] / a for r in rows],
+                    [r["traction_t1"] / (f * 2 * P / (math.pi * a)) for r in rows], ".-",
+                    label=label)
+    xs = [-1 + 2 * i / 400 for i in range(401)]
+    traction, cumulative = carter_traction(s)
+    top.plot(xs, [cumulative(x * a) / Q for x in xs], "k--", label="Carter")
+    bottom.plot(xs, [traction(x * a) / (f * 2 * P / (math.pi * a)) for x in xs], "k--",
+                label="Carter")
+    top.set_ylabel("force from the leading edge / Q")
+    bottom.set_ylabel("nodal traction q1 / (f p0)")
+    bottom.set_xlabel("x1 / a (material enters at -1)")
+    top.set_title("Carter's rolling cylinder on a Q2 block, nu = 0.49")
+    top.legend(fontsize=8)
+    bottom.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(FIGURES, "rolling_carter.png"), dpi=110)
+
+
 def paper_figures(build, lines):
     s, out = run(build, PAPER, {"Body/Half-space/Grid cells per side": 64})
     pts = read_csv(os.path.join(out, "surface_points.csv"))
@@ -197,13 +275,19 @@ def paper_figures(build, lines):
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("build", nargs="?", default=os.path.join(TOP, "build"))
-    parser.add_argument("--max-m", type=int, default=128)
+    parser.add_argument("--max-m", type=int, default=256)
+    parser.add_argument("--part", choices=("all", "carter"), default="all",
+                        help="carter: Carter's figure alone (doc/benchmark_rolling.md untouched)")
     args = parser.parse_args()
     os.makedirs(FIGURES, exist_ok=True)
+    carter_figure(args.build)
+    if args.part == "carter":
+        return
     lines = ["# Rolling benchmark", "",
              f"Made by `tools/rolling_study.py` on {platform.node()} "
              f"({os.cpu_count()} cores); one process per row.", ""]
     speed_table(args.build, args.max_m, lines)
+    fem_table(args.build, lines)
     tolerance_table(args.build, lines)
     readings_table(args.build, lines)
     creep_curve(args.build, lines)

@@ -43,15 +43,13 @@ namespace dualcontact
         if (target_rule)
           tangential_target = target_rule(current);
         r = current.displacement;
-        std::vector<bool> in_contact(n_points());
         for (unsigned int k = 0; k < n_points(); ++k)
           {
             r(k, 0) -= gap[k];
             for (unsigned int j = 1; j < p.n_components(); ++j)
               r(k, j) -= tangential_target(k, j);
-            in_contact[k] = p(k, 0) < 0;
           }
-        classify(in_contact);
+        classify_by_pressure(p);
       }
 
       void accept_residual(const SurfaceField &p, const SurfaceField &r) override
@@ -60,15 +58,13 @@ namespace dualcontact
           throw std::logic_error("a residual by linearity under a target rule (r is not affine in x)");
         current.traction     = p;
         current.displacement = r;
-        std::vector<bool> in_contact(n_points());
         for (unsigned int k = 0; k < n_points(); ++k)
           {
             current.displacement(k, 0) += gap[k];
             for (unsigned int j = 1; j < p.n_components(); ++j)
               current.displacement(k, j) += tangential_target(k, j);
-            in_contact[k] = p(k, 0) < 0;
           }
-        classify(in_contact);
+        classify_by_pressure(p);
       }
 
       void apply_linear(const SurfaceField &v, SurfaceField &out) override
@@ -84,6 +80,15 @@ namespace dualcontact
     private:
       Vector<double>        zero;
       const Vector<double> &normal_bound() const override { return zero; }
+
+      /** In contact where the normal traction is compressive. */
+      void classify_by_pressure(const SurfaceField &p)
+      {
+        std::vector<bool> in_contact(n_points());
+        for (unsigned int k = 0; k < n_points(); ++k)
+          in_contact[k] = p(k, 0) < 0;
+        classify(in_contact);
+      }
     };
 
     /** Iterate on the displacement, (2.4). */

@@ -51,10 +51,11 @@ namespace dualcontact
     KalkerCoefficients kalker_circular(const double nu)
     {
       const double table_nu[3] = {0, 0.25, 0.5}, c11[3] = {3.40, 4.12, 5.20},
-                   c22[3] = {3.40, 3.67, 3.98};
+                   c22[3] = {3.40, 3.67, 3.98}, c23[3] = {1.33, 1.47, 1.63};
       const unsigned int i = nu < 0.25 ? 0 : 1;
       const double       t = (std::clamp(nu, 0., 0.5) - table_nu[i]) / 0.25;
-      return {c11[i] + t * (c11[i + 1] - c11[i]), c22[i] + t * (c22[i + 1] - c22[i])};
+      const auto   between = [&](const double(&c)[3]) { return c[i] + t * (c[i + 1] - c[i]); };
+      return {between(c11), between(c22), between(c23)};
     }
   } // namespace ClosedForms
 } // namespace dualcontact

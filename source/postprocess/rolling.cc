@@ -12,8 +12,9 @@ namespace dualcontact
     /**
      * Rolling: the creepages, the creep forces as fractions of f P, the
      * steps it took, and beside them Kalker's linear theory for the contact
-     * area found (in plane strain Carter's creepage for the force found); surface_points.csv with every point's status, traction
-     * and slip, for the stick/slip map (tools/plot_rolling.py).
+     * area found (in plane strain Carter's creepage for the force found);
+     * surface_points.csv with every point's status, traction and slip, for
+     * the stick/slip map (tools/rolling_study.py draws it).
      */
     class Rolling : public Postprocessor
     {
@@ -23,17 +24,12 @@ namespace dualcontact
         const RollingParameters &rolling = context.scene.loading.rolling;
         if (!rolling.rolls())
           return {};
-        const RunOutcome   &outcome = context.outcome;
-        const double        f       = context.scene.contact.law->friction_coefficient();
-        const double        P       = summary.number("total_force");
-        const double        Fx      = summary.number("tangential_force_x");
-        const double        Fy      = summary.number("tangential_force_y");
-        const double        area    = summary.number("stick_area") + summary.number("slip_area");
-        const double        G       = context.scene.material.shear_modulus;
-        const double        nu      = context.scene.material.poisson_ratio;
-        const auto          kalker  = ClosedForms::kalker_circular(nu);
-        const double        xi      = outcome.longitudinal_creepage;
-        const double        scale   = 2 * G * area / M_PI; // G_c c^2
+        const RunOutcome &outcome = context.outcome;
+        const double      f       = context.scene.contact.law->friction_coefficient();
+        const double      P       = summary.number("total_force");
+        const double      Fx      = summary.number("tangential_force_x");
+        const double      Fy      = summary.number("tangential_force_y");
+        const double      xi      = outcome.longitudinal_creepage;
         summary.add("rolling_mode", rolling_mode_choices.name(rolling.mode));
         summary.add("longitudinal_creepage", xi);
         summary.add("lateral_creepage", rolling.lateral_creepage);
@@ -42,26 +38,11 @@ namespace dualcontact
         summary.add("creepage_updates", long(outcome.creepage_updates));
         summary.add("creep_force_ratio_x", f * P > 0 ? Fx / (f * P) : 0.);
         summary.add("creep_force_ratio_y", f * P > 0 ? Fy / (f * P) : 0.);
-        const bool strip = context.engine.plane_strain();
-        // Carter's creepage for the force found (plane strain: a cylinder's
-        // strip, doc/theory.md section 4), else Kalker's circular contact.
-        const double a = summary.number("contact_radius"), R = context.scene.stamp.radius;
-        const double ratio = f * P > 0 ? std::min(std::abs(Fx) / (f * P), 1.) : 0.;
-        const double carter = (Fx > 0 ? -1. : 1.) * f * a * (1 - std::sqrt(1 - ratio)) / R;
-        if (strip)
-          summary.add("carter_creepage", carter);
-        else
-          {
-            summary.add("kalker_linear_force_x", -scale * kalker.c11 * xi);
-            summary.add("kalker_linear_force_y", -scale * kalker.c22 * rolling.lateral_creepage);
-            summary.add("kalker_c11", kalker.c11);
-            summary.add("kalker_c22", kalker.c22);
-          }
+        const std::string closed_form = add_closed_forms(context, summary);
         write_points(context);
-        // The steps marched mean nothing for the direct method; Kalker's
-        // linear force nothing for the kinematic mode, whose slip is not a
-        // creepage.
-        std::ostringstream line, kalker_line;
+        // The steps marched mean nothing for the direct method; the closed
+        // forms nothing for the kinematic mode, whose slip is not a creepage.
+        std::ostringstream line;
         line << "rolling        " << std::setw(12) << rolling_mode_choices.name(rolling.mode)
              << "   creepage " << format_number(xi) << ", ";
         if (rolling.method == RollingMethod::march)
@@ -71,39 +52,87 @@ namespace dualcontact
         line << "F_x/(f P) = " << format_number(f * P > 0 ? Fx / (f * P) : 0., 4);
         if (rolling.mode == RollingMode::kinematic)
           return {line.str()};
-        if (strip)
-          kalker_line << "Carter         creepage " << format_number(carter)
-                      << " for this F_x (stick strip at the leading edge, nu = 0.5 exact)";
-        else
-          kalker_line << "Kalker linear  F_x " << format_number(-scale * kalker.c11 * xi)
-                      << " (small creepage, nu = 0.5 exact)";
-        return {line.str(), kalker_line.str()};
+        return {line.str(), closed_form};
       }
 
     private:
+      /**
+       * In plane strain Carter's creepage for the force found (a cylinder's
+       * strip, doc/theory.md section 4), else Kalker's linear theory for a
+       * circular contact of the area found; returns the screen line.
+       */
+      static std::string add_closed_forms(const RunContext &context, Summary &summary)
+      {
+        const RollingParameters &rolling = context.scene.loading.rolling;
+        const double             f       = context.scene.contact.law->friction_coefficient();
+        const double             P       = summary.number("total_force");
+        const double             Fx      = summary.number("tangential_force_x");
+        const double             xi      = context.outcome.longitudinal_creepage;
+        std::ostringstream       line;
+        if (context.engine.plane_strain())
+          {
+            const double a = summary.number("contact_radius"), R = context.scene.stamp.radius;
+            const double ratio  = f * P > 0 ? std::min(std::abs(Fx) / (f * P), 1.) : 0.;
+            const double carter = (Fx > 0 ? -1. : 1.) * f * a * (1 - std::sqrt(1 - ratio)) / R;
+            // A turning ball's slip is no creepage: Carter's would mean nothing.
+            if (rolling.mode != RollingMode::kinematic)
+              summary.add("carter_creepage", carter);
+            line << "Carter         creepage " << format_number(carter)
+                 << " for this F_x (stick strip at the leading edge, nu = 0.5 exact)";
+            return line.str();
+          }
+        const double area   = summary.number("stick_area") + summary.number("slip_area");
+        const auto   kalker = ClosedForms::kalker_circular(context.scene.material.poisson_ratio);
+        const double scale  = 2 * context.scene.material.shear_modulus * area / M_PI; // G_c c^2
+        // c = (area / pi)^(1/2), the radius of the circle of the area found.
+        // The spin term's sign is Kalker's reversed: his material flows along
+        // -x, ours along +x1, and the spin's slip phi x1 is odd in x1
+        // (doc/conventions.md, "Rolling").
+        const double c        = std::sqrt(area / M_PI);
+        const double linear_x = -scale * kalker.c11 * xi;
+        const double linear_y = -scale * (kalker.c22 * rolling.lateral_creepage -
+                                          c * kalker.c23 * rolling.spin_creepage);
+        summary.add("kalker_linear_force_x", linear_x);
+        summary.add("kalker_linear_force_y", linear_y);
+        summary.add("kalker_c11", kalker.c11);
+        summary.add("kalker_c22", kalker.c22);
+        summary.add("kalker_c23", kalker.c23);
+        line << "Kalker linear  F_x " << format_number(linear_x);
+        if (rolling.lateral_creepage != 0 || rolling.spin_creepage != 0)
+          line << ", F_y " << format_number(linear_y);
+        line << " (small creepage, nu = 0.5 exact)";
+        return line.str();
+      }
+
       static void write_points(const RunContext &context)
       {
         const RollingPath   path  = context.engine.rolling_path();
         const SurfaceState &state = context.state;
         if (!context.root || state.rolling_slip.n_points() != path.position.size())
           return;
-        std::vector<std::vector<double>> columns(8);
+        // A point's area makes its tractions forces: a quadratic element's
+        // nodal tractions alternate from vertex to midpoint where the forces
+        // they carry, summed, are smooth (tests/check_fem_friction.py).
+        const Vector<double>            &areas = context.engine.body().point_areas();
+        constexpr unsigned int           n     = 9;
+        std::vector<std::vector<double>> columns(n);
         for (unsigned int k = 0; k < path.position.size(); ++k)
           {
             const double status = state.sets.stick.is_element(k) ? 1. :
                                   state.sets.slip.is_element(k)  ? 2. :
                                                                    0.;
-            const double row[8] = {path.position[k][0],     path.position[k][1],
-                                   status,                  0. - state.traction(k, 0),
-                                   state.traction(k, 1),    state.traction(k, 2),
-                                   state.rolling_slip(k, 1), state.rolling_slip(k, 2)};
-            for (unsigned int c = 0; c < 8; ++c)
+            const double row[n] = {path.position[k][0],      path.position[k][1],
+                                   status,                   0. - state.traction(k, 0),
+                                   state.traction(k, 1),     state.traction(k, 2),
+                                   state.rolling_slip(k, 1), state.rolling_slip(k, 2),
+                                   areas[k]};
+            for (unsigned int c = 0; c < n; ++c)
               columns[c].push_back(row[c]);
           }
-        const char *names[8] = {"x", "y", "status", "pressure", "traction_t1", "traction_t2",
-                                "slip_t1", "slip_t2"};
+        const char *names[n] = {"x",           "y",           "status",  "pressure", "traction_t1",
+                                "traction_t2", "slip_t1",     "slip_t2", "area"};
         Columns out;
-        for (unsigned int c = 0; c < 8; ++c)
+        for (unsigned int c = 0; c < n; ++c)
           out.emplace_back(names[c], columns[c]);
         write_csv(context.directory + "/surface_points.csv", out);
       }

@@ -36,15 +36,18 @@ namespace dualcontact
     double flat_punch_force(double radius, double depth, double contact_modulus);
 
     /**
-     * @brief Kalker's creep coefficients C11 and C22 of a circular contact
-     * (a/b = 1), from his table at nu = 0, 0.25, 0.5 (3.40, 4.12, 5.20 and
-     * 3.40, 3.67, 3.98), linear between the tabled nu. Linear theory: F_x =
-     * -G_c c^2 C11 xi, F_y = -G_c c^2 C22 eta; G_c = 2 G for a rigid stamp.
-     * Exact for K = 0 only, which for a rigid stamp means nu = 0.5.
+     * @brief Kalker's creep coefficients C11, C22 and C23 of a circular
+     * contact (a/b = 1), from his table at nu = 0, 0.25, 0.5 (C11 3.40, 4.12,
+     * 5.20; C22 3.40, 3.67, 3.98; C23 1.33, 1.47, 1.63), linear between the
+     * tabled nu. Linear theory, in Kalker's frame (rolling along +x): F_x =
+     * -G_c c^2 C11 xi, F_y = -G_c c^2 C22 eta - G_c c^3 C23 phi; G_c = 2 G
+     * for a rigid stamp. Our material flows the other way, which turns the
+     * spin term's sign (doc/conventions.md). Exact for K = 0 only, which for
+     * a rigid stamp means nu = 0.5.
      */
     struct KalkerCoefficients
     {
-      double c11, c22;
+      double c11, c22, c23;
     };
     KalkerCoefficients kalker_circular(double poisson_ratio);
   } // namespace ClosedForms

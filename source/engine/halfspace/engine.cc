@@ -113,7 +113,7 @@ namespace dualcontact
         // The displacement as a vector where every component is computed
         // (the whole influence matrix), else its normal component alone.
         if (u[0].size() > 0 && u[1].size() > 0 && u[2].size() > 0)
-          vectors.push_back({"displacement", {&u[0], &u[1], &u[2]}});
+          vectors.push_back({"displacement", {{&u[0], &u[1], &u[2]}}});
         else if (u[2].size() > 0)
           fields.emplace_back("u_z", &u[2]);
         fields.insert(fields.end(), {{"initial_gap", &c.gap},

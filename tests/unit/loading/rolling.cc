@@ -123,5 +123,8 @@ int main()
   CHECK_CLOSE(ClosedForms::kalker_circular(0.).c22, 3.40, 1e-12);
   CHECK_CLOSE(ClosedForms::kalker_circular(0.5).c22, 3.98, 1e-12);
   CHECK_CLOSE(ClosedForms::kalker_circular(0.375).c11, 4.66, 1e-12);
+  CHECK_CLOSE(ClosedForms::kalker_circular(0.).c23, 1.33, 1e-12);
+  CHECK_CLOSE(ClosedForms::kalker_circular(0.5).c23, 1.63, 1e-12);
+  CHECK_CLOSE(ClosedForms::kalker_circular(0.125).c23, 1.40, 1e-12);
   return test::finish();
 }

@@ -57,6 +57,7 @@ namespace dualcontact
               }
       }
 
+      using BodyShape::attach_manifolds; // the 2D overload stays the base's
       void attach_manifolds(Triangulation<3> &tria) const override
       {
         tria.set_manifold(0, CylindricalManifold<3>(2));
