@@ -11,12 +11,17 @@
                               zone and slip at both ends of the rolling diameter
   outputs DIR                 the rolling files and fields, stick points do not
                               slip, slipping points slip against their traction
+  creep-curve DC SCENE DIR    the creep curve from small creepage to full slip
+                              (SCENE a longitudinal-creepage case, f a/R = 0.03):
+                              |F_x|/(f P) rises with the creepage towards 1, the
+                              stick zone shrinks, and full slip by xi R/(f a) = 1.5
 """
 import csv
 import json
 import math
 import sys
 import os
+import subprocess
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
 import summary_file  # noqa: E402
 
@@ -99,8 +104,32 @@ def main(argv):
               f"{n_slip} slipping points, traction against slip to cos >= {worst_angle:.6f}")
         if not (worst_stick < 1e-4 and worst_angle > 0.999 and n_slip > 0):
             fail("stick points slip, or the friction does not oppose the slip")
+    elif what == "creep-curve":
+        creep_curve(argv[2], argv[3], argv[4])
     else:
         fail(f"unknown check {what}")
+
+
+def creep_curve(dc, scene, out):
+    """Run SCENE at creepages xi = x f a/R and check the curve's shape."""
+    ratios, sticks = [], []
+    for x in (0.1, 0.25, 0.5, 0.75, 1.0, 1.5):
+        d = os.path.join(out, f"x_{x}")
+        cmd = [dc, "--output", d, "--set", f"Loading/Rolling/Longitudinal creepage={x * 0.03}",
+               "--set", "Output/Write VTU=false", scene]
+        if subprocess.run(cmd, stdout=subprocess.DEVNULL).returncode != 0:
+            fail(f"{' '.join(cmd)} failed")
+        s = summary(d)
+        ratios.append(-s["creep_force_ratio_x"])
+        sticks.append(s["stick_area"] / s["contact_area"])
+        print(f"xi R/(f a) = {x}: -F_x/(f P) = {ratios[-1]:.4f}, stick / contact area "
+              f"{sticks[-1]:.3f}")
+    if not all(0 < a < b <= 1 + 1e-9 for a, b in zip(ratios, ratios[1:])):
+        fail("the creep force does not rise with the creepage towards f P")
+    if not all(b < a for a, b in zip(sticks[:-1], sticks[1:-1])):
+        fail("the stick zone does not shrink as the creepage grows")
+    if not (sticks[-1] == 0 and ratios[-1] > 0.99):
+        fail("not full slip at xi R/(f a) = 1.5")
 
 
 main(sys.argv)
