@@ -38,6 +38,7 @@ import summary_file  # noqa: E402
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENE = os.path.join(TOP, "prm", "cattaneo_mindlin.prm")
 SHIFT = 0.01
+SHEAR_MODULUS = 1.0  # set on every run, so Mindlin's compliance below uses the runs' G
 POISSON_RATIOS = (0.5, 0.4, 0.3, 0.2, 0.1, 0.0)
 
 
@@ -47,6 +48,7 @@ def run(build, nu, shift, cells):
     cmd = [os.path.join(build, "dualcontact"), "--output", out,
            "--set", "Output/Write VTU=false",
            "--set", f"Material/Poisson ratio={nu}",
+           "--set", f"Material/Shear modulus={SHEAR_MODULUS}",
            "--set", f"Loading/Tangential shift x1={shift}",
            "--set", f"Body/Half-space/Grid cells per side={cells}", SCENE]
     done = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
@@ -59,7 +61,7 @@ def run(build, nu, shift, cells):
 
 def mindlin_ratio(s, nu, shift):
     """Mindlin's Q/(fP) for the shift, from his compliance with the measured a, P."""
-    f, P, a, G = s["friction_coefficient"], s["total_force"], s["contact_radius"], 1.0
+    f, P, a, G = s["friction_coefficient"], s["total_force"], s["contact_radius"], SHEAR_MODULUS
     inner = 1 - 16 * G * a * shift / (3 * f * P * (2 - nu))
     return 1 - max(inner, 0) ** 1.5
 

@@ -104,6 +104,8 @@ def fem_table(build, lines):
               "|" + "---|" * 11]
     for refinements, h in ((2, 0.0625), (3, 0.03125)):
         for scheme in ("first order", "anderson"):
+            # A row takes up to minutes: say what is running.
+            print(f"rolling block, {refinements} local refinements, {scheme} ...", flush=True)
             s, _ = run(build, BLOCK, {"Body/Finite element/Local refinements": refinements,
                                       "Solver/Scheme": scheme,
                                       "Solver/Maximum iterations": 20000})

@@ -116,13 +116,11 @@ namespace dualcontact
         const Vector<double>            &areas = context.engine.body().point_areas();
         constexpr unsigned int           n     = 9;
         std::vector<std::vector<double>> columns(n);
+        const Vector<double>             status = state.sets.status_indicator();
         for (unsigned int k = 0; k < path.position.size(); ++k)
           {
-            const double status = state.sets.stick.is_element(k) ? 1. :
-                                  state.sets.slip.is_element(k)  ? 2. :
-                                                                   0.;
             const double row[n] = {path.position[k][0],      path.position[k][1],
-                                   status,                   0. - state.traction(k, 0),
+                                   status[k],                0. - state.traction(k, 0),
                                    state.traction(k, 1),     state.traction(k, 2),
                                    state.rolling_slip(k, 1), state.rolling_slip(k, 2),
                                    areas[k]};
