@@ -96,7 +96,9 @@ def run_dualcontact(build, level, ranks):
     _, wall = timed(mpi(ranks, cmd), TOP)
     s = summary_file.load(os.path.join(out_dir, "summary.json"))
     return {"dofs": s["dofs"], "force": s["total_force"], "wall": wall,
-            "memory": s["peak_memory_mb"], "steps": s["iterations"], "solves": s["elastic_solves"]}
+            "memory": s["peak_memory_mb"], "steps": s["iterations"], "solves": s["elastic_solves"],
+            "cg": s["linear_iterations"], "cold_cg": s["first_solve_iterations"],
+            "setup": s["setup_seconds"] + s["assembly_seconds"], "solve_s": s["solve_seconds"]}
 
 
 def main():
@@ -155,16 +157,24 @@ def main():
         a, b = results[("step-42", ranks, finest)], results[("dualcontact", ranks, finest)]
         lines.append(f"- {ranks} rank(s), L = {finest} ({a['dofs']} dofs): dualcontact takes "
                      f"{b['wall'] / a['wall']:.2f} times step-42's time and {b['memory'] / a['memory']:.2f} "
-                     f"times its memory, in {b['steps']} dual iterations ({b['solves']} elastic solves) "
-                     f"against {a['steps']} Newton steps.")
+                     f"times its memory, in {b['steps']} dual iterations ({b['solves']} elastic solves, "
+                     f"{b['cg']} CG iterations: {b['cg'] / b['cold_cg']:.1f} times the {b['cold_cg']} of "
+                     f"the first, cold solve) against {a['steps']} Newton steps; of its time, "
+                     f"{b['setup']:.2f} s went to the mesh, the matrix and the AMG, {b['solve_s']:.2f} s "
+                     "to the elastic solves.")
     ratio = max(results[("dualcontact", r, finest)]["wall"] / results[("step-42", r, finest)]["wall"]
                 for r in args.ranks)
     lines += [f"- The target of issue 8 (3 times faster than step-42 at the same mesh) is "
-              f"{'met' if ratio <= 1 / 3 else 'not met'}: a dual iteration costs one elastic "
+              f"{'met' if ratio <= 1 / 3 else 'not met'}. A dual iteration costs one elastic "
               "solve once the contact set has settled (the line minimum; the residual follows "
               "by linearity) and two while it changes, plus the first evaluation and the "
-              "preconditioner's fit, where step-42's active set settles in a few Newton steps "
-              "of one solve each (and one AMG setup each).",
+              "preconditioner's fit; each solve starts from the projection of its answer onto "
+              "the last solutions and stops at the linear tolerance times the load's scale "
+              "(doc/theory.md section 8), so the late, small directions take a few CG "
+              "iterations. step-42's active set settles in a few Newton steps of one inexact "
+              "solve each (to 1e-2 of the Newton residual), with its matrix and AMG rebuilt "
+              "each step. What is left is mostly fixed cost: the matrix and the AMG with "
+              "six rigid-body modes are built once, and take about as long as all the solves.",
               "- Memory: step-42's is the resident set it prints after its cycle, "
               "dualcontact's the peak resident set (VmHWM) of rank 0.",
               "- The extrapolated limit is rough while the coarsest level is far from the "

@@ -2,6 +2,7 @@
 """Time and memory against unknowns, both engines, with fitted exponents (doc/scaling.md).
 
   scaling_study.py [BUILD_DIR]
+  scaling_study.py [BUILD_DIR] --part fem-cost [--levels 2 3 4 5] [--two-ranks 6]
 
 The half-space: the paper's ball (prm/ball_halfspace.prm) on M = 32 ... 1024,
 conjugate gradients, relative tolerance 1e-8; then M = 32 ... 2048 with
@@ -11,8 +12,13 @@ at 2 ... 5 global refinements, plain and preconditioned. One rank. Each row: unk
 operator applications, the contact solve's and the whole run's wall time,
 the peak resident memory; then the least-squares exponent p of
 time ~ n^p and memory ~ n^p over the rows (memory above the process's own
-floor, the smallest run's).
+floor, the smallest run's). Last, the FEM contact solve's cost in cold
+elastic solves (the preconditioned dual): its CG iterations over those of
+the first, cold solve, and its time over that solve's; --part fem-cost
+makes that table alone (to doc/scaling_fem_cost.md), with the levels
+--two-ranks on two ranks after it (6 refinements: 1.2 million dofs).
 """
+import argparse
 import math
 import os
 import platform
@@ -53,8 +59,55 @@ def sweep(build, scene, key, levels, settings, unknowns, lines, title):
     return rows
 
 
+def fem_cost(build, levels, ranks, lines):
+    """The preconditioned FEM dual's contact solve in cold solves, level by level."""
+    lines += [f"## FEM contact solve in cold elastic solves ({ranks} rank(s))", "",
+              "| dofs | contact nodes | iterations | elastic solves | CG iterations | CG in the cold solve | "
+              "CG ratio | contact solve s | cold solve s | time ratio | matrices and AMG s | peak MB |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for level in levels:
+        s = dualcontact_runs.run(build, "ball_block.prm",
+                                 {"Body/Finite element/Global refinements": level,
+                                  "Solver/Scheme": "preconditioned conjugate gradient",
+                                  "Solver/Tolerance": 1e-6, "Solver/Tolerance meaning": "relative"},
+                                 ranks=ranks)
+        cold = s["first_solve_iterations"]
+        lines.append(f"| {s['dofs']} | {s['contact_nodes']} | {s['iterations']} | {s['elastic_solves']} | "
+                     f"{s['linear_iterations']} | {cold} | {s['linear_iterations'] / cold:.1f} | "
+                     f"{s['contact_solve_seconds']:.3g} | {s['first_solve_seconds']:.3g} | "
+                     f"{s['contact_solve_seconds'] / s['first_solve_seconds']:.1f} | "
+                     f"{s['assembly_seconds']:.3g} | {s['peak_memory_mb']:.0f} |")
+        print(lines[-1], flush=True)
+    lines += ["", "The ball on a block (prm/ball_block.prm), Q1, preconditioned conjugate gradients "
+              "to 1e-6 relative. 'CG ratio': the CG iterations of all the contact solve's elastic "
+              "solves (the first evaluation, the preconditioner's fit, the line minima and the "
+              "evaluations of cut steps) over those of the first, cold solve; 'time ratio' the "
+              "same in wall time (the contact solve also builds the dual system's matrix and AMG, "
+              "listed apart, and applies the preconditioner). Each solve starts from the "
+              "projection of its answer onto the last twelve solutions and stops at the linear "
+              "tolerance (1e-10) times the load's scale (doc/theory.md section 8). Issue 8's "
+              "target is a ratio of 3.", ""]
+
+
 def main():
-    build = sys.argv[1] if len(sys.argv) > 1 else os.path.join(TOP, "build")
+    parser = argparse.ArgumentParser()
+    parser.add_argument("build", nargs="?", default=os.path.join(TOP, "build"))
+    parser.add_argument("--part", choices=["all", "fem-cost"], default="all")
+    parser.add_argument("--levels", type=int, nargs="+", default=[2, 3, 4, 5])
+    parser.add_argument("--two-ranks", type=int, nargs="*", default=[])
+    args = parser.parse_args()
+    build = args.build
+    if args.part == "fem-cost":
+        lines = ["# The FEM contact solve in cold elastic solves", "",
+                 f"Made by `tools/scaling_study.py --part fem-cost` on {platform.node()} "
+                 f"({os.cpu_count()} cores).", ""]
+        fem_cost(build, args.levels, 1, lines)
+        if args.two_ranks:
+            fem_cost(build, args.two_ranks, 2, lines)
+        with open(os.path.join(TOP, "doc", "scaling_fem_cost.md"), "w") as f:
+            f.write("\n".join(lines))
+        print("wrote doc/scaling_fem_cost.md")
+        return
     lines = ["# Scaling: time and memory against unknowns", "",
              f"Made by `tools/scaling_study.py` on {platform.node()} ({os.cpu_count()} cores, one "
              "rank). Unknowns: grid cells (half-space) or displacement dofs (FEM).", ""]
@@ -93,6 +146,7 @@ def main():
               "fitted to the body by one elastic solve (doc/theory.md section 7); an iteration costs "
               "one elastic solve once the contact set has settled, two while it changes (the "
               "residual by linearity, doc/theory.md section 6), with or without it.", ""]
+    fem_cost(build, (2, 3, 4, 5), 1, lines)
     with open(os.path.join(TOP, "doc", "scaling.md"), "w") as f:
         f.write("\n".join(lines))
     print("wrote doc/scaling.md")

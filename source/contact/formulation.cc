@@ -69,6 +69,7 @@ namespace dualcontact
 
       void apply_linear(const SurfaceField &v, SurfaceField &out) override
       {
+        DirectionImage image(surface);
         surface.compliance(v, out);
       }
 
@@ -129,6 +130,7 @@ namespace dualcontact
       void apply_linear(const SurfaceField &v, SurfaceField &out) override
       {
         out.reinit(v.n_points(), v.n_components());
+        DirectionImage image(surface);
         surface.stiffness(v, out);
       }
 

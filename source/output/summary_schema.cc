@@ -45,6 +45,7 @@ namespace dualcontact
       {"elastic_solves", "solver", "count", "FEM elastic solves, the step estimate's included"},
       {"green_self_factor", "solver", "[-]", "FEM dual preconditioned with the half-space compliance: its self terms' factor, fitted to the body (doc/theory.md section 7; 0 when unused)"},
       {"linear_iterations", "solver", "count", "linear solver iterations over all elastic solves"},
+      {"first_solve_iterations", "solver", "count", "FEM: CG iterations of the first (cold) elastic solve (0 with the direct solver); linear_iterations over it is the contact solve's cost in cold solves"},
       {"cg_iterations", "solver", "count", "conjugate-gradient iterations of the half-space dual (inverse of [B])"},
       {"rolling_steps", "solver", "count", "rolling steps (marching method)"},
       {"creepage_updates", "solver", "count", "creepage corrections of free rolling"},

@@ -68,9 +68,40 @@ namespace dualcontact
      */
     virtual Vector<double> pointwise_pressure(const Vector<double> &nodal) const { return nodal; }
 
+    /**
+     * @brief What the next maps are for: an iterate's evaluation, or the
+     * image of a search direction (a scheme's line minimum), which only
+     * steers the step; the driver evaluates every iterate that may end the
+     * run. A body that solves iteratively may solve a direction's image
+     * less accurately (the FEM body does, doc/theory.md section 8).
+     */
+    enum class Use
+    {
+      evaluation,
+      direction
+    };
+    Use use = Use::evaluation;
+
     /** @brief Number of compliance/stiffness applications so far, and their time. */
     unsigned int n_applications      = 0;
     double       application_seconds = 0;
+  };
+
+  /** @brief Marks the maps made in its scope as a direction's image. */
+  class DirectionImage
+  {
+  public:
+    explicit DirectionImage(SurfaceOperator &body)
+      : body(body)
+    {
+      body.use = SurfaceOperator::Use::direction;
+    }
+    ~DirectionImage() { body.use = SurfaceOperator::Use::evaluation; }
+    DirectionImage(const DirectionImage &) = delete;
+    DirectionImage &operator=(const DirectionImage &) = delete;
+
+  private:
+    SurfaceOperator &body;
   };
 
   /** @brief Thrown when a linear solve inside an operator fails. */

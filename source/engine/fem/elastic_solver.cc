@@ -78,6 +78,7 @@ namespace dualcontact
     : space(space)
     , parameters(parameters)
     , timer(timer)
+    , start(parameters.start_vectors)
   {
     TimerOutput::Scope scope(timer, "fem: matrices and preconditioners");
     constraints.copy_from(c);
@@ -92,7 +93,6 @@ namespace dualcontact
     else
       setup_amg();
     x.reinit(space.owned, space.comm);
-    residual.reinit(space.owned, space.comm);
   }
 
   template <int dim>
@@ -154,25 +154,22 @@ namespace dualcontact
       direct->solve(x, rhs);
     else
       {
-        // Warm start from the last solution, unless it is a worse guess
-        // than zero (after the step estimate, or when the load drops by
-        // orders of magnitude): the tolerance is relative to the
-        // right-hand side, and a start far above it asks CG for more
-        // digits than double precision holds.
-        if (matrix.residual(residual, x, rhs) >= rhs.l2_norm())
-          x = 0;
+        start.guess(rhs, x);
         TrilinosWrappers::SolverCG cg(control);
         cg.solve(matrix, x, rhs, amg);
+        // Before the constraints are distributed: the span holds solutions
+        // of K x = b as CG sees it.
+        start.add(matrix, x);
       }
   }
 
   template <int dim>
-  void ElasticSystem<dim>::solve(const TrilinosWrappers::MPI::Vector &rhs, SolveStatistics &stats)
+  void ElasticSystem<dim>::solve(const TrilinosWrappers::MPI::Vector &rhs, const double stopping_residual,
+                                 SolveStatistics &stats)
   {
     TimerOutput::Scope scope(timer, "fem: elastic solves");
     Timer              clock;
-    SolverControl      control(parameters.max_linear_iterations,
-                               std::max(parameters.linear_tolerance * rhs.l2_norm(), 1e-300));
+    SolverControl      control(parameters.max_linear_iterations, std::max(stopping_residual, 1e-300));
     try
       {
         run_solver(rhs, control);
@@ -198,7 +195,10 @@ namespace dualcontact
       }
     constraints.distribute(x);
     if (stats.n_solves == 0)
-      stats.first_solve_seconds = clock.wall_time();
+      {
+        stats.first_solve_seconds    = clock.wall_time();
+        stats.first_solve_iterations = control.last_step();
+      }
     stats.linear_iterations += control.last_step();
     ++stats.n_solves;
   }

@@ -25,14 +25,19 @@ namespace dualcontact
           }
         volume += fv.JxW(q);
         const double volumetric = mean_dilatation ? 0. : lambda;
+        // The upper triangle only, mirrored below: half the work, and K
+        // symmetric to the last bit (CG and the AMG assume it is).
         for (unsigned int i = 0; i < n; ++i)
-          for (unsigned int j = 0; j < n; ++j)
+          for (unsigned int j = i; j < n; ++j)
             k(i, j) += (volumetric * div[i] * div[j] + 2 * G * (eps[i] * eps[j])) * fv.JxW(q);
       }
     if (mean_dilatation)
       for (unsigned int i = 0; i < n; ++i)
-        for (unsigned int j = 0; j < n; ++j)
+        for (unsigned int j = i; j < n; ++j)
           k(i, j) += lambda * mean_div[i] * mean_div[j] / volume;
+    for (unsigned int i = 0; i < n; ++i)
+      for (unsigned int j = 0; j < i; ++j)
+        k(i, j) = k(j, i);
   }
 
   template <int dim>

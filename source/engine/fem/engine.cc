@@ -222,6 +222,7 @@ namespace dualcontact
         summary.add("elastic_solves", long(s.n_solves));
         summary.add("green_self_factor", fem->green_self_factor());
         summary.add("linear_iterations", long(s.linear_iterations));
+        summary.add("first_solve_iterations", long(s.first_solve_iterations));
         summary.add("symmetry_factor", symmetry);
       }
 
@@ -232,7 +233,8 @@ namespace dualcontact
         o << "setup " << section_seconds(timer, "fem: setup") << " s, matrices and AMG "
           << section_seconds(timer, "fem: matrices and preconditioners") << " s, " << s.n_solves
           << " elastic solves " << section_seconds(timer, "fem: elastic solves") << " s ("
-          << s.linear_iterations << " CG iterations)";
+          << s.linear_iterations << " CG iterations, " << s.first_solve_iterations
+          << " in the first)";
         return o.str();
       }
 

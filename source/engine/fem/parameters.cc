@@ -34,7 +34,16 @@ namespace dualcontact
                       "multigrid given the rigid-body modes; direct: Amesos "
                       "(KLU) factorization, for small problems.");
     prm.declare_entry("Linear solver tolerance", "1e-10", Double(0, 1),
-                      "[-] Relative residual at which each elastic solve stops.");
+                      "[-] Residual at which each elastic solve stops, relative "
+                      "to the largest right-hand side of the run's evaluations "
+                      "(the load's scale) or to its own, whichever is larger: "
+                      "a small search direction's image is solved to the same "
+                      "absolute accuracy as an iterate (doc/theory.md section 8).");
+    prm.declare_entry("Start vectors", "12", Integer(0, 200),
+                      "[-] Solutions each elastic system keeps to start the next "
+                      "solve from their Galerkin projection (doc/theory.md "
+                      "section 8): a vector of the mesh's size each; 0 starts "
+                      "every solve from zero.");
     prm.declare_entry("Maximum linear iterations", "2000", Integer(1),
                       "[-] Cap on the CG iterations of one solve; reaching it "
                       "stops the run (exit status 5).");
@@ -64,6 +73,7 @@ namespace dualcontact
     linear_solver         = linear_solver_choices.parse(prm.get("Linear solver"));
     linear_tolerance      = prm.get_double("Linear solver tolerance");
     max_linear_iterations = prm.get_integer("Maximum linear iterations");
+    start_vectors         = prm.get_integer("Start vectors");
     contact_zone_gap      = prm.get_double("Contact zone gap");
     symmetry              = symmetry_choices.parse(prm.get("Symmetry"));
     shape                 = body_shape_registry().create(model, prm, locate);

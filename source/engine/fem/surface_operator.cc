@@ -89,15 +89,34 @@ namespace dualcontact
 
   template <int dim>
   void FemSurfaceOperator<dim>::solve(ElasticSystem<dim> &system,
-                                      const TrilinosWrappers::MPI::Vector &rhs)
+                                      const TrilinosWrappers::MPI::Vector &rhs,
+                                      const double                         relative_tolerance)
   {
-    system.solve(rhs, stats);
+    // The tolerance is relative to the largest right-hand side of the run
+    // (the load's scale), not to this one: the contact iteration's late
+    // directions are small, and the error their image may carry is the
+    // error an iterate's evaluation carries, not a fraction of their own
+    // size (inexact Krylov methods relax the same way; doc/theory.md
+    // section 8). A full-size solve keeps its relative tolerance.
+    const double size = rhs.l2_norm();
+    if (use == Use::evaluation)
+      load_scale = std::max(load_scale, size);
+    const double stopping = relative_tolerance > 0 ? relative_tolerance * size :
+                                                     parameters.linear_tolerance * std::max(size, load_scale);
+    system.solve(rhs, stopping, stats);
     last_solution.reinit(space.owned, space.relevant, space.comm);
     last_solution = system.solution();
   }
 
   template <int dim>
   void FemSurfaceOperator<dim>::stiffness(const SurfaceField &w_field, SurfaceField &p_field)
+  {
+    prescribe_displacement(w_field, p_field, 0.);
+  }
+
+  template <int dim>
+  void FemSurfaceOperator<dim>::prescribe_displacement(const SurfaceField &w_field, SurfaceField &p_field,
+                                                       const double relative_tolerance)
   {
     Timer clock;
     AssertThrow(w_field.n_components() == 1, ExcMessage("the FEM maps the normal component only"));
@@ -112,7 +131,7 @@ namespace dualcontact
     constraints.with_contact(dual->constraints, contact_surface, directions, &w);
     TrilinosWrappers::MPI::Vector rhs(space.owned, space.comm);
     surface_cells->add_prescribed_rhs(dual->constraints, rhs);
-    solve(*dual, rhs);
+    solve(*dual, rhs, relative_tolerance);
 
     TrilinosWrappers::MPI::Vector reaction(space.owned, space.comm);
     surface_cells->reactions(last_solution, constraints.hanging_nodes(), reaction);
@@ -161,7 +180,7 @@ namespace dualcontact
         primal->constraints.distribute_local_to_global(force, node_dofs, rhs);
       }
     rhs.compress(VectorOperation::add);
-    solve(*primal, rhs);
+    solve(*primal, rhs, 0.);
     // The displacement in the same frame, node by node, gathered component-wise.
     w.reinit(n_points(), n_components);
     std::vector<Vector<double>> mine(n_components, Vector<double>(n_points()));
@@ -224,7 +243,9 @@ namespace dualcontact
         const double    hash = std::sin(12.9898 * x[0] + 78.233 * x[1] + 37.719 * x[2]) * 43758.5453;
         w(k, 0)              = 2 * (hash - std::floor(hash)) - 1;
       }
-    stiffness(w, t);
+    // Its field is of unit size, far above the load's, and the fit needs a
+    // few digits only (a factor kept within [1, 10]).
+    prescribe_displacement(w, t, 1e-4);
     Vector<double> off, whole;
     green->set_self_factor(0);
     green->apply(t.values(), off);

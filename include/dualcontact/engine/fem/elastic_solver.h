@@ -6,10 +6,11 @@
  * dofs: its matrix and preconditioner (ML AMG given the rigid-body modes, or
  * a direct factorization) are built once; only the constraint values and the
  * right-hand side change between solves, and each solve starts from the
- * previous solution.
+ * projection of its answer onto the last solutions (ProjectedStart).
  */
 
 #include <dualcontact/engine/fem/discretization.h>
+#include <dualcontact/engine/fem/projected_start.h>
 
 #include <deal.II/base/timer.h>
 #include <deal.II/lac/affine_constraints.h>
@@ -27,9 +28,10 @@ namespace dualcontact
   /** @brief Counters of the elastic solves (summary.json); their times are in the TimerOutput. */
   struct SolveStatistics
   {
-    unsigned int n_solves            = 0;
-    unsigned int linear_iterations   = 0;
-    double       first_solve_seconds = 0; ///< the first solve, from zero: a cold solve
+    unsigned int n_solves                 = 0;
+    unsigned int linear_iterations        = 0;
+    double       first_solve_seconds      = 0; ///< the first solve, from zero: a cold solve
+    unsigned int first_solve_iterations   = 0; ///< its CG iterations
   };
 
   template <int dim>
@@ -45,10 +47,12 @@ namespace dualcontact
     dealii::AffineConstraints<double> constraints;
 
     /**
-     * @brief solution() <- K^{-1} rhs, the constraints distributed. Throws
-     * LinearSolverFailure with a message that says what to change.
+     * @brief solution() <- K^{-1} rhs, the constraints distributed; CG stops
+     * at a residual of @p stopping_residual (the direct solver ignores it).
+     * Throws LinearSolverFailure with a message that says what to change.
      */
-    void solve(const dealii::TrilinosWrappers::MPI::Vector &rhs, SolveStatistics &statistics);
+    void solve(const dealii::TrilinosWrappers::MPI::Vector &rhs, double stopping_residual,
+               SolveStatistics &statistics);
 
     /** @brief The last solution, owned entries. */
     const dealii::TrilinosWrappers::MPI::Vector &solution() const { return x; }
@@ -61,8 +65,8 @@ namespace dualcontact
     dealii::TrilinosWrappers::PreconditionAMG        amg;
     std::unique_ptr<dealii::TrilinosWrappers::SolverDirect> direct;
     std::unique_ptr<Epetra_MultiVector>              null_space;
-    dealii::TrilinosWrappers::MPI::Vector            x; ///< owned, the warm start
-    dealii::TrilinosWrappers::MPI::Vector            residual; ///< owned, scratch for the warm-start test
+    dealii::TrilinosWrappers::MPI::Vector            x; ///< owned
+    ProjectedStart                                   start;
 
     void assemble();
     void setup_amg();

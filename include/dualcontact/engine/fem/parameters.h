@@ -45,8 +45,9 @@ namespace dualcontact
     unsigned int local_refinements; ///< extra levels near the stamp axis
     double       refinement_radius; ///< [L] where the local refinements go
     LinearSolver linear_solver;
-    double       linear_tolerance; ///< relative residual of each solve
+    double       linear_tolerance; ///< residual of each solve, relative to the load's scale
     unsigned int max_linear_iterations;
+    unsigned int start_vectors; ///< solutions kept for the projected start (ProjectedStart)
     double       contact_zone_gap; ///< [L] S_c keeps points whose initial gap is below this
     Symmetry     symmetry;
     std::shared_ptr<const BodyShape> shape; ///< the body the Model names

@@ -87,8 +87,16 @@ namespace dualcontact
     std::unique_ptr<ElasticSystem<dim>>       dual, primal;
     dealii::TrilinosWrappers::MPI::Vector     last_solution; ///< ghosted
     SolveStatistics                           stats;
+    double                                    load_scale = 0; ///< the largest right-hand side solved
 
-    void solve(ElasticSystem<dim> &system, const dealii::TrilinosWrappers::MPI::Vector &rhs);
+    /**
+     * @brief Solve to @p relative_tolerance times the right-hand side, or
+     * with 0 to the linear tolerance times the largest one so far.
+     */
+    void solve(ElasticSystem<dim> &system, const dealii::TrilinosWrappers::MPI::Vector &rhs,
+               double relative_tolerance);
+    /** @brief stiffness(), its solve to @p relative_tolerance (0: the run's, see solve()). */
+    void prescribe_displacement(const SurfaceField &w, SurfaceField &p, double relative_tolerance);
     void make_green();
   };
 } // namespace dualcontact
