@@ -173,8 +173,9 @@ def main():
               "(doc/theory.md section 8), so the late, small directions take a few CG "
               "iterations. step-42's active set settles in a few Newton steps of one inexact "
               "solve each (to 1e-2 of the Newton residual), with its matrix and AMG rebuilt "
-              "each step. What is left is mostly fixed cost: the matrix and the AMG with "
-              "six rigid-body modes are built once, and take about as long as all the solves.",
+              "each step. Besides the solves, dualcontact's time is fixed cost: the mesh, "
+              "the matrix and the AMG with six rigid-body modes, built once (the seconds of "
+              "each are in the lines above).",
               "- Memory: step-42's is the resident set it prints after its cycle, "
               "dualcontact's the peak resident set (VmHWM) of rank 0.",
               "- The extrapolated limit is rough while the coarsest level is far from the "

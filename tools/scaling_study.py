@@ -99,7 +99,10 @@ def main():
     build = args.build
     if args.part == "fem-cost":
         lines = ["# The FEM contact solve in cold elastic solves", "",
-                 f"Made by `tools/scaling_study.py --part fem-cost` on {platform.node()} "
+                 f"Made by `tools/scaling_study.py --part fem-cost --levels "
+                 f"{' '.join(map(str, args.levels))}"
+                 f"{' --two-ranks ' + ' '.join(map(str, args.two_ranks)) if args.two_ranks else ''}` "
+                 f"on {platform.node()} "
                  f"({os.cpu_count()} cores).", ""]
         fem_cost(build, args.levels, 1, lines)
         if args.two_ranks:

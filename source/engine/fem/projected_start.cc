@@ -11,13 +11,14 @@ namespace dualcontact
   void ProjectedStart::guess(const dealii::TrilinosWrappers::MPI::Vector &b,
                              dealii::TrilinosWrappers::MPI::Vector       &x) const
   {
-    x                 = 0;
-    const unsigned  n = solutions.size();
+    x                = 0;
+    const unsigned n = solutions.size();
     if (n == 0)
       return;
-    // G c = X^T b by G's eigenvectors, those of eigenvalues below 1e-10 of
-    // the largest left out (what G holds of them is round-off) (the same numbers on every rank: G and X^T b
-    // are global sums).
+    // G c = X^T b through G's eigenvectors, leaving out those of
+    // eigenvalues below 1e-10 of the largest: what G holds of them is
+    // round-off. G and X^T b are global sums, so every rank finds the
+    // same c.
     dealii::LAPACKFullMatrix<double> G(n, n);
     for (unsigned i = 0; i < n; ++i)
       for (unsigned j = 0; j < n; ++j)
@@ -25,8 +26,8 @@ namespace dualcontact
     dealii::Vector<double> projections(n), c(n);
     for (unsigned i = 0; i < n; ++i)
       projections[i] = solutions[i] * b;
-    dealii::Vector<double>           values;
-    dealii::FullMatrix<double>       vectors;
+    dealii::Vector<double>     values;
+    dealii::FullMatrix<double> vectors;
     G.compute_eigenvalues_symmetric(-1e300, 1e300, 0., values, vectors);
     const double largest = values.linfty_norm();
     for (unsigned m = 0; m < values.size(); ++m)
