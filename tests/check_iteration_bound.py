@@ -13,6 +13,12 @@ settings; the total force and the contact area must agree to T relative.
 With --solves-per-iteration, a finite body's elastic solves, less the first
 evaluation and the preconditioner's fit, stay at most F per iteration (a
 scheme that evaluates every iterate and applies the operator once more makes 2).
+With --cold-solves C, the CG iterations of all its elastic solves stay at
+most C times those of one cold solve: the reference run's first, a full
+solve from zero (the scheme's own first may be a loose one). That is the
+contact solve's cost in cold solves, a count machine noise cannot move.
+Not asserted where the cold solve takes fewer than 3 CG iterations (on a
+mesh the AMG's coarse level solves whole, a ratio to 1 says nothing).
 """
 import argparse
 import math
@@ -38,6 +44,7 @@ step.add_argument("--per-level", type=float)
 parser.add_argument("--tolerance", type=float, default=1e-7)
 parser.add_argument("--mpi", type=int, default=1)
 parser.add_argument("--solves-per-iteration", type=float)
+parser.add_argument("--cold-solves", type=float)
 parser.add_argument("--set", action="append", default=[])
 args = parser.parse_args()
 
@@ -71,6 +78,14 @@ for level in args.levels:
               f"besides the first evaluation and the fit (at most {args.solves_per_iteration})")
         if extra > args.solves_per_iteration * a["iterations"]:
             bad.append(f"level {level}: {a['elastic_solves']} elastic solves in {a['iterations']} iterations")
+    if args.cold_solves is not None:
+        ratio = a["linear_iterations"] / b["first_solve_iterations"]
+        unit = b["first_solve_iterations"] >= 3
+        print(f"  {a['linear_iterations']} CG iterations, {ratio:.2f} times the cold solve's "
+              f"{b['first_solve_iterations']} "
+              f"({f'at most {args.cold_solves}' if unit else 'not asserted: too few to be a unit'})")
+        if unit and ratio > args.cold_solves:
+            bad.append(f"level {level}: {ratio:.2f} cold solves, over {args.cold_solves}")
     if a["iterations"] > bound:
         bad.append(f"level {level}: {a['iterations']} iterations, over the bound {bound:.1f}")
     for key in ("total_force", "contact_area"):

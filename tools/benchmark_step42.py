@@ -61,13 +61,18 @@ def build_step42(build):
 
 
 def timed(cmd, cwd):
-    """Run @p cmd; (stdout, wall seconds). Each program reports its own memory."""
+    """Run @p cmd; (stdout, wall seconds, the largest rank's peak resident set in MB,
+    measured alike for both programs by the kernel through /usr/bin/time)."""
     start = time.time()
-    out = subprocess.run(cmd, cwd=cwd, env=ENV, check=True, capture_output=True, text=True).stdout
-    return out, time.time() - start
+    run = subprocess.run(cmd, cwd=cwd, env=ENV, check=True, capture_output=True, text=True)
+    wall = time.time() - start
+    peaks = [int(kb) for kb in re.findall(r"peak-rss-kb (\d+)", run.stderr)]
+    return run.stdout, wall, max(peaks) / 1024.
 
 
 def mpi(ranks, cmd):
+    """@p cmd on @p ranks ranks, each rank under /usr/bin/time."""
+    cmd = ["/usr/bin/time", "-f", "peak-rss-kb %M"] + cmd
     return (["mpirun", "-np", str(ranks), "--oversubscribe"] + cmd) if ranks > 1 else cmd
 
 
@@ -79,10 +84,9 @@ def run_step42(program, level, ranks):
                 "set number of cycles = 1\nset refinement strategy = global\n"
                 "set obstacle = sphere\nset output directory = out\n")
     os.makedirs(os.path.join(work, "out"), exist_ok=True)
-    out, wall = timed(mpi(ranks, [program, "run.prm"]), work)
+    out, wall, rss = timed(mpi(ranks, [program, "run.prm"]), work)
     force = float(re.findall(r"Contact force = (\S+)", out)[-1])
     dofs = int(re.findall(r"Number of degrees of freedom: (\d+)", out)[-1])
-    rss = max(int(m) for m in re.findall(r"resident in kB: \d+ (\d+)", out)) / 1024.
     newton = len(re.findall(r"Newton iteration", out))
     return {"dofs": dofs, "force": force, "wall": wall, "memory": rss, "steps": newton}
 
@@ -93,12 +97,13 @@ def run_dualcontact(build, level, ranks):
            "--set", f"Body/Finite element/Global refinements={level}",
            "--set", "Body/Finite element/Local refinements=0",
            "--set", "Output/Write VTU=false", os.path.join(TOP, "prm", "step42_cube.prm")]
-    _, wall = timed(mpi(ranks, cmd), TOP)
+    _, wall, rss = timed(mpi(ranks, cmd), TOP)
     s = summary_file.load(os.path.join(out_dir, "summary.json"))
     return {"dofs": s["dofs"], "force": s["total_force"], "wall": wall,
-            "memory": s["peak_memory_mb"], "steps": s["iterations"], "solves": s["elastic_solves"],
+            "memory": rss, "steps": s["iterations"], "solves": s["elastic_solves"],
             "cg": s["linear_iterations"], "cold_cg": s["first_solve_iterations"],
-            "setup": s["setup_seconds"] + s["assembly_seconds"], "solve_s": s["solve_seconds"]}
+            "setup": s["setup_seconds"] + s["assembly_seconds"], "solve_s": s["solve_seconds"],
+            "scheme": s["scheme"]}
 
 
 def main():
@@ -124,11 +129,13 @@ def main():
              "cube, base fixed, sides held in the contact plane, a sphere R = 0.6 pressed "
              "0.01, E = 200000, nu = 0.3, Q1 on 2^L cells per side, global refinement. "
              "step-42 solves by a primal-dual active set (Newton) step with its AMG rebuilt "
-             "at every step; dualcontact by its dual iteration (prm/step42_cube.prm: "
-             "conjugate gradients preconditioned with the half-space's compliance on S_c, "
-             "relative tolerance 1e-6). Wall: the whole process. "
+             "at every step; dualcontact by the scheme prm/step42_cube.prm sets "
+             f"('{results[('dualcontact', args.ranks[0], args.levels[0])]['scheme']}', "
+             "relative tolerance 1e-6): the primal-dual active-set step, each step one "
+             "elastic solve with the contact set held, one matrix and one AMG for every "
+             "set (doc/theory.md section 9). Wall: the whole process. "
              "'iterations': Newton steps of step-42, "
-             "dual iterations of dualcontact. The error is against the limit extrapolated "
+             "iterations of dualcontact. The error is against the limit extrapolated "
              "from the three finest levels of the same program.", "",
              "| ranks | L | dofs | step-42 force | dualcontact force | step-42 s | dualcontact s | "
              "time ratio | step-42 MB | dualcontact MB | iterations (step-42 / dualcontact) | "
@@ -157,27 +164,26 @@ def main():
         a, b = results[("step-42", ranks, finest)], results[("dualcontact", ranks, finest)]
         lines.append(f"- {ranks} rank(s), L = {finest} ({a['dofs']} dofs): dualcontact takes "
                      f"{b['wall'] / a['wall']:.2f} times step-42's time and {b['memory'] / a['memory']:.2f} "
-                     f"times its memory, in {b['steps']} dual iterations ({b['solves']} elastic solves, "
-                     f"{b['cg']} CG iterations: {b['cg'] / b['cold_cg']:.1f} times the {b['cold_cg']} of "
-                     f"the first, cold solve) against {a['steps']} Newton steps; of its time, "
+                     f"times its memory, in {b['steps']} iterations ({b['solves']} elastic solves, "
+                     f"{b['cg']} CG iterations in all, {b['cold_cg']} in the first) against "
+                     f"{a['steps']} Newton steps; of its time, "
                      f"{b['setup']:.2f} s went to the mesh, the matrix and the AMG, {b['solve_s']:.2f} s "
                      "to the elastic solves.")
     ratio = max(results[("dualcontact", r, finest)]["wall"] / results[("step-42", r, finest)]["wall"]
                 for r in args.ranks)
     lines += [f"- The target of issue 8 (3 times faster than step-42 at the same mesh) is "
-              f"{'met' if ratio <= 1 / 3 else 'not met'}. A dual iteration costs one elastic "
-              "solve once the contact set has settled (the line minimum; the residual follows "
-              "by linearity) and two while it changes, plus the first evaluation and the "
-              "preconditioner's fit; each solve starts from the projection of its answer onto "
-              "the last solutions and stops at the linear tolerance times the load's scale "
-              "(doc/theory.md section 8), so the late, small directions take a few CG "
-              "iterations. step-42's active set settles in a few Newton steps of one inexact "
-              "solve each (to 1e-2 of the Newton residual), with its matrix and AMG rebuilt "
-              "each step. Besides the solves, dualcontact's time is fixed cost: the mesh, "
-              "the matrix and the AMG with six rigid-body modes, built once (the seconds of "
-              "each are in the lines above).",
-              "- Memory: step-42's is the resident set it prints after its cycle, "
-              "dualcontact's the peak resident set (VmHWM) of rank 0.",
+              f"{'met' if ratio <= 1 / 3 else 'not met'}. Both programs take the same "
+              "kind of step: a Newton step of the active-set method, one elastic solve with "
+              "the contact set held. step-42 assembles its matrix and builds its AMG again "
+              "at every step and solves each step to 1e-2 of its Newton residual. dualcontact "
+              "builds them once, assembles again only the cells at the nodes whose line moved, "
+              "starts each solve from the projection onto the last solutions, and solves a new "
+              "set to 1e-3 of its load, the set that repeats to the full tolerance "
+              "(doc/theory.md section 9). What is left of dualcontact's time is mostly fixed "
+              "cost: the mesh, the matrix and the AMG, built once from the translations as "
+              "step-42's is (Body/Finite element/AMG modes; the seconds are in the lines above).",
+              "- Memory: the peak resident set of the largest rank, as /usr/bin/time reports it "
+              "for either program (the kernel's maximum RSS).",
               "- The extrapolated limit is rough while the coarsest level is far from the "
               f"asymptotic range (L = {args.levels[0]}: "
               f"{results[('dualcontact', args.ranks[0], args.levels[0])]['force'] / coarse_limit - 1:+.0%}).", ""]

@@ -13,8 +13,8 @@ operator applications, the contact solve's and the whole run's wall time,
 the peak resident memory; then the least-squares exponent p of
 time ~ n^p and memory ~ n^p over the rows (memory above the process's own
 floor, the smallest run's). Last, the FEM contact solve's cost in cold
-elastic solves (the preconditioned dual): its CG iterations over those of
-the first, cold solve, and its time over that solve's; --part fem-cost
+elastic solves (the preconditioned dual, and the active-set step): its CG
+iterations over those of a cold solve, and its time over that solve's; --part fem-cost
 makes that table alone (to doc/scaling_fem_cost.md), with the levels
 --two-ranks on two ranks after it (6 refinements: 1.2 million dofs).
 """
@@ -60,33 +60,43 @@ def sweep(build, scene, key, levels, settings, unknowns, lines, title):
 
 
 def fem_cost(build, levels, ranks, lines):
-    """The preconditioned FEM dual's contact solve in cold solves, level by level."""
+    """The FEM dual's contact solve in cold solves, level by level: the
+    preconditioned conjugate gradients, then the active-set step."""
     lines += [f"## FEM contact solve in cold elastic solves ({ranks} rank(s))", "",
-              "| dofs | contact nodes | iterations | elastic solves | CG iterations | CG in the cold solve | "
-              "CG ratio | contact solve s | cold solve s | time ratio | matrices and AMG s | peak MB |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+              "| dofs | contact nodes | scheme | iterations | elastic solves | CG iterations | "
+              "CG in the cold solve | CG ratio | contact solve s | cold solve s | time ratio | "
+              "matrices and AMG s | peak MB |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for level in levels:
-        s = dualcontact_runs.run(build, "ball_block.prm",
-                                 {"Body/Finite element/Global refinements": level,
-                                  "Solver/Scheme": "preconditioned conjugate gradient",
-                                  "Solver/Tolerance": 1e-6, "Solver/Tolerance meaning": "relative"},
-                                 ranks=ranks)
-        cold = s["first_solve_iterations"]
-        lines.append(f"| {s['dofs']} | {s['contact_nodes']} | {s['iterations']} | {s['elastic_solves']} | "
-                     f"{s['linear_iterations']} | {cold} | {s['linear_iterations'] / cold:.1f} | "
-                     f"{s['contact_solve_seconds']:.3g} | {s['first_solve_seconds']:.3g} | "
-                     f"{s['contact_solve_seconds'] / s['first_solve_seconds']:.1f} | "
-                     f"{s['assembly_seconds']:.3g} | {s['peak_memory_mb']:.0f} |")
-        print(lines[-1], flush=True)
-    lines += ["", "The ball on a block (prm/ball_block.prm), Q1, preconditioned conjugate gradients "
-              "to 1e-6 relative. 'CG ratio': the CG iterations of all the contact solve's elastic "
-              "solves (the first evaluation, the preconditioner's fit, the line minima and the "
-              "evaluations of cut steps) over those of the first, cold solve; 'time ratio' the "
-              "same in wall time (the contact solve also builds the dual system's matrix and AMG, "
-              "listed apart, and applies the preconditioner). Each solve starts from the "
-              "projection of its answer onto the last twelve solutions and stops at the linear "
-              "tolerance (1e-10) times the load's scale (doc/theory.md section 8). Issue 8's "
-              "target is a ratio of 3.", ""]
+        cold = None
+        for scheme in ("preconditioned conjugate gradient", "active set"):
+            s = dualcontact_runs.run(build, "ball_block.prm",
+                                     {"Body/Finite element/Global refinements": level,
+                                      "Solver/Scheme": scheme,
+                                      "Solver/Tolerance": 1e-6, "Solver/Tolerance meaning": "relative"},
+                                     ranks=ranks)
+            # The cold solve is the conjugate-gradient run's first, a full
+            # solve from zero; the active-set step's first is a loose one.
+            own = cold is None
+            if own:
+                cold = (s["first_solve_iterations"], s["first_solve_seconds"])
+            time_ratio = f"{s['contact_solve_seconds'] / cold[1]:.1f}" if own else "-"
+            lines.append(f"| {s['dofs']} | {s['contact_nodes']} | {scheme} | {s['iterations']} | "
+                         f"{s['elastic_solves']} | {s['linear_iterations']} | {cold[0]} | "
+                         f"{s['linear_iterations'] / cold[0]:.1f} | {s['contact_solve_seconds']:.3g} | "
+                         f"{cold[1]:.3g} | {time_ratio} | {s['assembly_seconds']:.3g} | "
+                         f"{s['peak_memory_mb']:.0f} |")
+            print(lines[-1], flush=True)
+    lines += ["", "The ball on a block (prm/ball_block.prm), Q1, the dual to 1e-6 relative, by "
+              "conjugate gradients preconditioned with the half-space's compliance on S_c "
+              "(doc/theory.md section 7) and by the active-set step (section 9). 'CG ratio': the "
+              "CG iterations of all the contact solve's elastic solves over those of one cold "
+              "solve, the conjugate-gradient run's first (a full solve from zero; the active-set "
+              "step's first solve is a loose one); 'time ratio' the same in wall time, given "
+              "only where both come from the same run. The contact solve also builds its "
+              "system's matrix and AMG, listed apart. Each solve starts from the projection of "
+              "its answer onto the last twelve solutions and stops at the linear tolerance "
+              "(1e-10) times the load's scale (section 8). Issue 8's target is a ratio of 3.", ""]
 
 
 def main():

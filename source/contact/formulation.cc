@@ -78,6 +78,22 @@ namespace dualcontact
         return surface.approximate_stiffness(r, z);
       }
 
+      std::vector<bool> at_bound_when(const std::vector<bool> &in_contact) const override
+      {
+        std::vector<bool> out(in_contact.size()); // p = 0 where out of contact
+        for (unsigned int k = 0; k < out.size(); ++k)
+          out[k] = !in_contact[k];
+        return out;
+      }
+
+      void solve_at_bound(const std::vector<bool> &at_bound, SurfaceField &p, SurfaceField &r,
+                          const double relative_tolerance) override
+      {
+        surface.solve_with_contact_set(at_bound_when(at_bound), gap, p, r, relative_tolerance);
+        for (unsigned int k = 0; k < n_points(); ++k)
+          r(k, 0) -= gap[k];
+      }
+
     private:
       Vector<double>        zero;
       const Vector<double> &normal_bound() const override { return zero; }
@@ -137,6 +153,22 @@ namespace dualcontact
       bool precondition(const SurfaceField &r, SurfaceField &z) override
       {
         return surface.approximate_compliance(r, z);
+      }
+
+      std::vector<bool> at_bound_when(const std::vector<bool> &in_contact) const override
+      {
+        return in_contact; // u_N = g where in contact
+      }
+
+      void solve_at_bound(const std::vector<bool> &at_bound, SurfaceField &w, SurfaceField &r,
+                          const double relative_tolerance) override
+      {
+        surface.solve_with_contact_set(at_bound, gap, r, w, relative_tolerance);
+        // Held exactly: an iterative solve leaves w a round-off below g,
+        // and the point would read as out of contact.
+        for (unsigned int k = 0; k < n_points(); ++k)
+          if (at_bound[k])
+            w(k, 0) = gap[k];
       }
 
     private:

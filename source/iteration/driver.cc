@@ -9,9 +9,12 @@ namespace dualcontact
                                 const EvaluationWanted  &wants_evaluation)
   {
     SurfaceField r;
-    form.evaluate(x, r);
-    observe(monitor.start(first_iteration, form.state()), form.state());
     scheme.start(x);
+    if (scheme.first_iterate(form, x, r))
+      form.accept_residual(x, r);
+    else
+      form.evaluate(x, r);
+    observe(monitor.start(first_iteration, form.state()), form.state());
     for (unsigned int n = 1;; ++n)
       {
         const unsigned int N = first_iteration + n;
@@ -26,16 +29,17 @@ namespace dualcontact
         else
           form.evaluate(x, r);
         IterationRecord record = monitor.measure(N, form.state());
-        if (predicted && (monitor.may_end(n, record) || (wants_evaluation && wants_evaluation(N))))
+        if (predicted && !scheme.residual_is_solved() &&
+            (monitor.may_end(n, record) || (wants_evaluation && wants_evaluation(N))))
           {
             form.evaluate(x, r);
             record    = monitor.measure(N, form.state());
             predicted = false;
           }
         observe(record, form.state());
-        if (const auto verdict = monitor.judge(n, record, form.state()))
+        if (const auto verdict = monitor.judge(n, record, form.state(), scheme.iterate_may_end()))
           {
-            if (predicted) // stopped as diverged: the final state is evaluated too
+            if (predicted && !scheme.residual_is_solved()) // diverged: the final state is evaluated too
               form.evaluate(x, r);
             return *verdict;
           }

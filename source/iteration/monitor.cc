@@ -142,7 +142,8 @@ namespace dualcontact
 
   std::optional<IterationResult> ConvergenceMonitor::judge(const unsigned int     n,
                                                            const IterationRecord &rec,
-                                                           const SurfaceState    &state)
+                                                           const SurfaceState    &state,
+                                                           const bool             may_converge)
   {
     IterationResult result;
     result.iterations  = n;
@@ -154,7 +155,7 @@ namespace dualcontact
         result.stop_reason = "diverged: " + *reason;
         return result;
       }
-    if (converged(rec))
+    if (may_converge && converged(rec))
       {
         result.converged   = true;
         result.stop_reason = stopping_rule_choices.name(rule);

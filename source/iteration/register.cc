@@ -6,7 +6,8 @@
   X(first_order, arg)               \
   X(accelerated, arg)               \
   X(conjugate_gradient, arg)        \
-  X(anderson, arg)
+  X(anderson, arg)                  \
+  X(active_set, arg)
 
 namespace dualcontact
 {

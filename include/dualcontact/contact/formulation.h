@@ -54,6 +54,20 @@ namespace dualcontact
      */
     virtual bool precondition(const SurfaceField &r, SurfaceField &z) = 0;
 
+    /**
+     * @brief The active-set step (iteration/active_set.cc): one solve of
+     * the contact problem with x held at its bound on the points @p
+     * at_bound and the residual zero on the others, normal component only.
+     * Primal: the bound points are out of contact (p = 0), the others held
+     * on the stamp; dual: the bound points are held on the stamp (u_N = g),
+     * the others free of traction. Both are SurfaceOperator::
+     * solve_with_contact_set, to @p relative_tolerance (0: the body's full
+     * accuracy). @p x is the solve's, not projected: a free point that
+     * passes its bound is one the step binds next.
+     */
+    virtual void solve_at_bound(const std::vector<bool> &at_bound, SurfaceField &x, SurfaceField &r,
+                                double relative_tolerance) = 0;
+
     /** @brief x onto the admissible set: the law's projection with this form's bound. */
     void project(SurfaceField &x) const { law.project(x, normal_bound()); }
 
@@ -62,6 +76,13 @@ namespace dualcontact
 
     /** @brief The gap g may change (prescribed force moves the stamp). */
     void set_gap(const Vector<double> &new_gap) { gap = new_gap; }
+    const Vector<double> &gap_values() const { return gap; }
+
+    /**
+     * @brief Where x is at its bound when the points @p in_contact touch the
+     * stamp: those points (dual), or the others (primal).
+     */
+    virtual std::vector<bool> at_bound_when(const std::vector<bool> &in_contact) const = 0;
 
     /**
      * @brief The tangential displacement a sticking point must have

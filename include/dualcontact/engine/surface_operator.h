@@ -20,6 +20,7 @@
 #include <dualcontact/contact/surface_field.h>
 
 #include <stdexcept>
+#include <vector>
 
 namespace dualcontact
 {
@@ -56,6 +57,21 @@ namespace dualcontact
     /** @brief u ~ compliance(t), cheaply: the same for the dual form. */
     virtual bool approximate_compliance(const SurfaceField &, SurfaceField &) { return false; }
 
+    /**
+     * @brief The contact problem under a fixed contact set, the active-set
+     * step: the points @p held are held on the stamp (u_N = @p gap there),
+     * the others are free of traction. Returns the normal pressure @p p
+     * (zero off the held points) and the normal displacement @p w at every
+     * point (where the stamp holds, w = gap). Solved here by conjugate
+     * gradients on the compliance's block on the held points, which any
+     * body has; a body that can hold the points directly overrides it (the
+     * FEM body: one elastic solve). @p relative_tolerance 0 solves to the
+     * body's full accuracy; above 0, to that fraction of the load only (an
+     * early active-set step, which has only to find the next set).
+     */
+    virtual void solve_with_contact_set(const std::vector<bool> &held, const Vector<double> &gap,
+                                        SurfaceField &p, SurfaceField &w, double relative_tolerance);
+
     /** @brief Area of each contact point's share of S_c [L^2]. */
     virtual const Vector<double> &point_areas() const = 0;
 
@@ -85,6 +101,9 @@ namespace dualcontact
     /** @brief Number of compliance/stiffness applications so far, and their time. */
     unsigned int n_applications      = 0;
     double       application_seconds = 0;
+
+  private:
+    Vector<double> held_pressure; ///< the last contact-set solve's, its next start
   };
 
   /** @brief Marks the maps made in its scope as a direction's image. */

@@ -27,7 +27,8 @@ namespace dualcontact
    * @brief Iterate from @p x (updated in place) with step @p rho.
    * @p first_iteration numbers the records (several runs may continue one
    * history, as the prescribed-force loop does). The iterate a run ends
-   * on is always evaluated (Scheme::residual_by_linearity).
+   * on is always evaluated (Scheme::residual_by_linearity), or solved for
+   * by the scheme itself (Scheme::residual_is_solved: the active-set step).
    */
   IterationResult run_iteration(Formulation &form, Scheme &scheme, ConvergenceMonitor &monitor,
                                 double rho, SurfaceField &x, const IterationObserver &observe,

@@ -54,10 +54,12 @@ namespace dualcontact
 
     /**
      * @brief After @p n steps of this run, with the record just measured: how
-     * the run ends, or nothing to go on.
+     * the run ends, or nothing to go on. With @p may_converge false (an
+     * iterate solved loosely, Scheme::iterate_may_end) a small change does
+     * not end the run.
      */
     std::optional<IterationResult> judge(unsigned int n, const IterationRecord &record,
-                                         const SurfaceState &state);
+                                         const SurfaceState &state, bool may_converge = true);
 
     /**
      * @brief Whether judge() would end the run on @p record by convergence

@@ -68,6 +68,28 @@ namespace dualcontact
      * untouched, when the projection or a freed point changed the step.
      */
     virtual bool residual_by_linearity(SurfaceField &) { return false; }
+
+    /**
+     * @brief A scheme that solves for each iterate (the active-set step)
+     * makes the first one itself from @p x, with its residual @p r, and
+     * returns true; the driver then evaluates nothing. False: the driver
+     * evaluates x^0.
+     */
+    virtual bool first_iterate(Formulation &, SurfaceField &, SurfaceField &) { return false; }
+
+    /**
+     * @brief True when residual_by_linearity()'s r comes from a solve of
+     * the iterate itself, as exact as an evaluation: the driver does not
+     * evaluate the iterate that ends the run again.
+     */
+    virtual bool residual_is_solved() const { return false; }
+
+    /**
+     * @brief False when the last iterate was solved loosely (the active-set
+     * step's new sets): a change below the tolerance does not end the run
+     * on it, since a loose solve from a good start may barely move.
+     */
+    virtual bool iterate_may_end() const { return true; }
   };
 
   /**

@@ -12,7 +12,7 @@ namespace dualcontact
   BodyConstraints<dim>::BodyConstraints(const FemDiscretization<dim> &space)
     : space(space)
   {
-    make(base, nullptr, nullptr, nullptr);
+    make(base, nullptr, nullptr, nullptr, nullptr);
     hanging.reinit(space.relevant);
     DoFTools::make_hanging_node_constraints(space.dof_handler, hanging);
     hanging.close();
@@ -22,15 +22,17 @@ namespace dualcontact
   void BodyConstraints<dim>::with_contact(AffineConstraints<double> &c,
                                           const ContactSurface<dim> &surface,
                                           const std::vector<Tensor<1, 3>> &directions,
-                                          const Vector<double>            *w) const
+                                          const Vector<double>            *w,
+                                          const std::vector<bool>         *held) const
   {
-    make(c, &surface, &directions, w);
+    make(c, &surface, &directions, w, held);
   }
 
   template <int dim>
   void BodyConstraints<dim>::make(AffineConstraints<double> &c, const ContactSurface<dim> *surface,
                                   const std::vector<Tensor<1, 3>> *directions,
-                                  const Vector<double>            *w) const
+                                  const Vector<double>            *w,
+                                  const std::vector<bool>         *held) const
   {
     c.clear();
     c.reinit(space.relevant);
@@ -39,6 +41,8 @@ namespace dualcontact
       // u_m = sum_{j != m} (-c_j / c_m) u_j + w_k / c_m.
       for (const auto &[k, node] : surface->relevant_nodes())
         {
+          if (held && !(*held)[k])
+            continue; // free of traction: no line
           const unsigned m  = node.component;
           const double   cm = component_3d<dim>((*directions)[k], m);
           // The engine refuses such directions first (with the node's place).

@@ -12,6 +12,7 @@
 #include <Epetra_MultiVector.h>
 #include <Teuchos_ParameterList.hpp>
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -74,15 +75,17 @@ namespace dualcontact
   ElasticSystem<dim>::ElasticSystem(const FemDiscretization<dim>     &space,
                                     const AffineConstraints<double> &c,
                                     const FiniteElementParameters   &parameters,
-                                    TimerOutput                     &timer)
+                                    TimerOutput                     &timer,
+                                    const AffineConstraints<double> *any_lines)
     : space(space)
     , parameters(parameters)
     , timer(timer)
     , start(parameters.start_vectors)
+    , movable_lines(any_lines != nullptr)
   {
     TimerOutput::Scope scope(timer, "fem: matrices and preconditioners");
     constraints.copy_from(c);
-    assemble();
+    assemble(any_lines);
     if (parameters.linear_solver == LinearSolver::direct)
       {
         static SolverControl control;
@@ -99,26 +102,75 @@ namespace dualcontact
   ElasticSystem<dim>::~ElasticSystem() = default;
 
   template <int dim>
-  void ElasticSystem<dim>::assemble()
+  void ElasticSystem<dim>::assemble(const AffineConstraints<double> *any_lines)
   {
+    // With movable lines the pattern is the one without them: a contact
+    // line ties a node's components to each other, and every dof coupled
+    // to one component of a node is coupled to all of them already.
     DynamicSparsityPattern dsp(space.relevant);
-    DoFTools::make_sparsity_pattern(space.dof_handler, dsp, constraints, false);
+    DoFTools::make_sparsity_pattern(space.dof_handler, dsp, any_lines ? *any_lines : constraints, false);
     SparsityTools::distribute_sparsity_pattern(dsp, space.owned, space.comm, space.relevant);
     matrix.reinit(space.owned, space.owned, dsp, space.comm);
+    std::vector<typename DoFHandler<dim>::active_cell_iterator> cells;
+    for (const auto &cell : space.dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        cells.push_back(cell);
+    add_cells(cells, constraints, 1.);
+  }
 
+  template <int dim>
+  void ElasticSystem<dim>::add_cells(const std::vector<typename DoFHandler<dim>::active_cell_iterator> &cells,
+                                     const AffineConstraints<double> &c, const double sign)
+  {
     const Quadrature<dim> quadrature = space.cell_quadrature(space.fe.degree + 1);
     FEValues<dim>     fv(*space.mapping, space.fe, quadrature, update_gradients | update_JxW_values);
     std::vector<types::global_dof_index> dofs(space.fe.n_dofs_per_cell());
     FullMatrix<double>                   k;
+    for (const auto &cell : cells)
+      {
+        fv.reinit(cell);
+        elastic_cell_matrix(fv, space.shear_modulus, space.poisson_ratio, space.mean_dilatation, k);
+        k *= sign;
+        cell->get_dof_indices(dofs);
+        c.distribute_local_to_global(k, dofs, matrix);
+        // deal.II puts |k_ii| on a constrained row's diagonal whatever the
+        // sign: taking a cell out must take that out too.
+        if (sign < 0)
+          for (unsigned int i = 0; i < dofs.size(); ++i)
+            if (c.is_constrained(dofs[i]))
+              matrix.add(dofs[i], dofs[i], -2 * std::abs(k(i, i)));
+      }
+    matrix.compress(VectorOperation::add);
+  }
+
+  template <int dim>
+  void ElasticSystem<dim>::change_constraints(const AffineConstraints<double> &new_constraints)
+  {
+    AssertThrow(movable_lines, ExcMessage("change_constraints() on a system with fixed lines"));
+    TimerOutput::Scope scope(timer, "fem: matrices and preconditioners");
+    const auto same_line = [&](const types::global_dof_index i) {
+      if (constraints.is_constrained(i) != new_constraints.is_constrained(i))
+        return false;
+      return !constraints.is_constrained(i) ||
+             *constraints.get_constraint_entries(i) == *new_constraints.get_constraint_entries(i);
+    };
+    // Only the cells with a dof whose line moved: the others add the same
+    // entries under either set.
+    std::vector<typename DoFHandler<dim>::active_cell_iterator> cells;
+    std::vector<types::global_dof_index>                        dofs(space.fe.n_dofs_per_cell());
     for (const auto &cell : space.dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          fv.reinit(cell);
-          elastic_cell_matrix(fv, space.shear_modulus, space.poisson_ratio, space.mean_dilatation, k);
           cell->get_dof_indices(dofs);
-          constraints.distribute_local_to_global(k, dofs, matrix);
+          if (!std::all_of(dofs.begin(), dofs.end(), same_line))
+            cells.push_back(cell);
         }
-    matrix.compress(VectorOperation::add);
+    add_cells(cells, constraints, -1.);
+    add_cells(cells, new_constraints, 1.);
+    constraints.copy_from(new_constraints);
+    if (direct) // a factorization is of one matrix only
+      direct->initialize(matrix);
+    start.refit(matrix, [this](TrilinosWrappers::MPI::Vector &v) { constraints.set_zero(v); });
   }
 
   template <int dim>
@@ -133,8 +185,11 @@ namespace dualcontact
     std::unique_ptr<Epetra_MultiVector> unused;
     data.set_parameters(list, unused, matrix);
     // deal.II 9.4 passes only constant modes; elasticity wants the
-    // rotations too, so the null space is handed to ML directly.
-    const auto modes = rigid_body_modes(space);
+    // rotations too, so the null space is handed to ML directly (the
+    // translations come first: 'translations' keeps those alone).
+    auto modes = rigid_body_modes(space);
+    if (parameters.amg_modes == AmgModes::translations)
+      modes.resize(dim);
     null_space = std::make_unique<Epetra_MultiVector>(matrix.trilinos_matrix().RowMap(), modes.size());
     for (unsigned m = 0; m < modes.size(); ++m)
       for (unsigned l = 0; l < space.owned.n_elements(); ++l)

@@ -44,6 +44,15 @@ namespace dualcontact
                       "solve from their Galerkin projection (doc/theory.md "
                       "section 8): a vector of the mesh's size each; 0 starts "
                       "every solve from zero.");
+    prm.declare_entry("AMG modes", "rigid body", amg_modes_choices.pattern(),
+                      "[-] The near null space the AMG of cg-amg is built from: "
+                      "'rigid body' (translations and rotations) makes a "
+                      "stronger preconditioner; 'translations' one that is "
+                      "about twice as cheap to build and half the memory, at "
+                      "about 1.3 times the CG iterations. A scheme of few "
+                      "solves (active set) gains by translations, one of "
+                      "many (conjugate gradients) by rigid body "
+                      "(doc/theory.md section 9).");
     prm.declare_entry("Maximum linear iterations", "2000", Integer(1),
                       "[-] Cap on the CG iterations of one solve; reaching it "
                       "stops the run (exit status 5).");
@@ -74,6 +83,7 @@ namespace dualcontact
     linear_tolerance      = prm.get_double("Linear solver tolerance");
     max_linear_iterations = prm.get_integer("Maximum linear iterations");
     start_vectors         = prm.get_integer("Start vectors");
+    amg_modes             = amg_modes_choices.parse(prm.get("AMG modes"));
     contact_zone_gap      = prm.get_double("Contact zone gap");
     symmetry              = symmetry_choices.parse(prm.get("Symmetry"));
     shape                 = body_shape_registry().create(model, prm, locate);

@@ -43,6 +43,19 @@ namespace dualcontact
       x.add(c[i], solutions[i]);
   }
 
+  void ProjectedStart::refit(const dealii::TrilinosWrappers::SparseMatrix &K,
+                             const std::function<void(dealii::TrilinosWrappers::MPI::Vector &)> &restrict)
+  {
+    std::deque<dealii::TrilinosWrappers::MPI::Vector> kept;
+    kept.swap(solutions);
+    gram.clear();
+    for (auto &x : kept)
+      {
+        restrict(x);
+        add(K, x);
+      }
+  }
+
   void ProjectedStart::add(const dealii::TrilinosWrappers::SparseMatrix &K,
                            const dealii::TrilinosWrappers::MPI::Vector  &x)
   {

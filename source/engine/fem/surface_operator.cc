@@ -51,7 +51,7 @@ namespace dualcontact
       kept.push_back(directions[k]);
     directions = kept;
     contact_surface.restrict_to(keep);
-    dual.reset(), primal.reset(), green.reset();
+    dual.reset(), primal.reset(), held.reset(), green.reset();
     if (space.simplex && space.fe.degree > 1)
       mass = std::make_unique<SurfaceMass<dim>>(space, contact_surface);
   }
@@ -82,9 +82,9 @@ namespace dualcontact
     for (unsigned k = 0; k < d.size(); ++k)
       change = std::max(change, (d[k] - directions[k]).norm());
     directions = d;
-    // The dual system's matrix carries the directions in its constraints.
+    // The dual and held systems' matrices carry the directions in their constraints.
     if (change > 0)
-      dual.reset();
+      dual.reset(), held.reset();
   }
 
   template <int dim>
@@ -133,19 +133,8 @@ namespace dualcontact
     surface_cells->add_prescribed_rhs(dual->constraints, rhs);
     solve(*dual, rhs, relative_tolerance);
 
-    TrilinosWrappers::MPI::Vector reaction(space.owned, space.comm);
-    surface_cells->reactions(last_solution, constraints.hanging_nodes(), reaction);
-    Vector<double> mine(n_points());
-    for (const unsigned k : contact_surface.owned_points())
-      {
-        const auto &node = contact_surface.relevant_nodes().at(k);
-        double      r    = 0;
-        for (unsigned d = 0; d < dim; ++d)
-          r += reaction[node.dofs[d]] * component_3d<dim>(directions[k], d);
-        mine[k] = r / point_areas()[k];
-      }
     p_field.reinit(n_points(), 1);
-    p_field.values() = contact_surface.gather(mine);
+    p_field.values() = normal_reactions();
     ++n_applications;
     application_seconds += clock.wall_time();
   }
@@ -181,7 +170,32 @@ namespace dualcontact
       }
     rhs.compress(VectorOperation::add);
     solve(*primal, rhs, 0.);
-    // The displacement in the same frame, node by node, gathered component-wise.
+    surface_displacement(n_components, w);
+    ++n_applications;
+    application_seconds += clock.wall_time();
+  }
+
+  template <int dim>
+  Vector<double> FemSurfaceOperator<dim>::normal_reactions() const
+  {
+    TrilinosWrappers::MPI::Vector reaction(space.owned, space.comm);
+    surface_cells->reactions(last_solution, constraints.hanging_nodes(), reaction);
+    Vector<double> mine(n_points());
+    for (const unsigned k : contact_surface.owned_points())
+      {
+        const auto &node = contact_surface.relevant_nodes().at(k);
+        double      r    = 0;
+        for (unsigned d = 0; d < dim; ++d)
+          r += reaction[node.dofs[d]] * component_3d<dim>(directions[k], d);
+        mine[k] = r / point_areas()[k];
+      }
+    return contact_surface.gather(mine);
+  }
+
+  template <int dim>
+  void FemSurfaceOperator<dim>::surface_displacement(const unsigned int n_components, SurfaceField &w) const
+  {
+    // In each node's contact frame, gathered component-wise.
     w.reinit(n_points(), n_components);
     std::vector<Vector<double>> mine(n_components, Vector<double>(n_points()));
     for (const unsigned k : contact_surface.owned_points())
@@ -198,8 +212,6 @@ namespace dualcontact
         for (unsigned k = 0; k < n_points(); ++k)
           w(k, j) = all[k];
       }
-    ++n_applications;
-    application_seconds += clock.wall_time();
   }
 
   template <int dim>

@@ -27,20 +27,21 @@ namespace dualcontact
 
     /**
      * @brief Into @p c: the base constraints plus c_k . u = w_k at the nodes of
-     * @p surface along @p directions (@p w null: w = 0). Built whole every
-     * time rather than merged: close() must resolve the chains hanging node
-     * -> contact node with the current values.
+     * @p surface along @p directions (@p w null: w = 0); with @p held only
+     * at the nodes it marks (the active-set step's contact set). Built whole
+     * every time rather than merged: close() must resolve the chains
+     * hanging node -> contact node with the current values.
      */
     void with_contact(dealii::AffineConstraints<double> &c, const ContactSurface<dim> &surface,
                       const std::vector<dealii::Tensor<1, 3>> &directions,
-                      const dealii::Vector<double>            *w) const;
+                      const dealii::Vector<double> *w, const std::vector<bool> *held = nullptr) const;
 
   private:
     const FemDiscretization<dim>     &space;
     dealii::AffineConstraints<double> base, hanging;
 
     void make(dealii::AffineConstraints<double> &c, const ContactSurface<dim> *surface,
-              const std::vector<dealii::Tensor<1, 3>> *directions,
-              const dealii::Vector<double>            *w) const;
+              const std::vector<dealii::Tensor<1, 3>> *directions, const dealii::Vector<double> *w,
+              const std::vector<bool> *held) const;
   };
 } // namespace dualcontact

@@ -38,13 +38,29 @@ namespace dualcontact
   class ElasticSystem
   {
   public:
-    /** @brief Assemble under @p constraints (which fix the constrained dofs for good). */
+    /**
+     * @brief Assemble under @p constraints (which fix the constrained dofs
+     * for good, unless @p any_lines is given: then the matrix's pattern is
+     * that of those constraints with the constrained entries kept, which
+     * holds the entries of any set of contact lines added to them, and
+     * change_constraints() may move the lines).
+     */
     ElasticSystem(const FemDiscretization<dim> &space, const dealii::AffineConstraints<double> &constraints,
-                  const FiniteElementParameters &parameters, dealii::TimerOutput &timer);
+                  const FiniteElementParameters &parameters, dealii::TimerOutput &timer,
+                  const dealii::AffineConstraints<double> *any_lines = nullptr);
     ~ElasticSystem();
 
     /** @brief Same lines as at assembly, new values (the dual map's prescribed w). */
     dealii::AffineConstraints<double> constraints;
+
+    /**
+     * @brief New lines (the active-set step's new contact set): the cells
+     * with a dof whose line changed are assembled again, the AMG is kept (a
+     * preconditioner of the old matrix, close to the new one; a direct
+     * solver factorizes again), and the projected start refits its span to
+     * the new matrix. Only on a system made with @p any_lines.
+     */
+    void change_constraints(const dealii::AffineConstraints<double> &new_constraints);
 
     /**
      * @brief solution() <- K^{-1} rhs, the constraints distributed; CG stops
@@ -68,7 +84,12 @@ namespace dualcontact
     dealii::TrilinosWrappers::MPI::Vector            x; ///< owned
     ProjectedStart                                   start;
 
-    void assemble();
+    const bool                                       movable_lines;
+
+    void assemble(const dealii::AffineConstraints<double> *any_lines);
+    /** @brief matrix += sign * the cells' element matrices through @p c (sign -1 takes them out). */
+    void add_cells(const std::vector<typename dealii::DoFHandler<dim>::active_cell_iterator> &cells,
+                   const dealii::AffineConstraints<double> &c, double sign);
     void setup_amg();
     void run_solver(const dealii::TrilinosWrappers::MPI::Vector &rhs,
                     dealii::SolverControl                       &control);

@@ -27,6 +27,15 @@ namespace dualcontact
   inline const Choices<LinearSolver> linear_solver_choices{
     {{"cg-amg", LinearSolver::cg_amg}, {"direct", LinearSolver::direct}}};
 
+  /** @brief The near null space the AMG is given. */
+  enum class AmgModes
+  {
+    rigid_body, ///< translations and rotations (6 in 3D, 3 in plane strain)
+    translations ///< translations only (3, or 2), as deal.II's step-42
+  };
+  inline const Choices<AmgModes> amg_modes_choices{
+    {{"rigid body", AmgModes::rigid_body}, {"translations", AmgModes::translations}}};
+
   enum class Symmetry
   {
     none,
@@ -48,6 +57,7 @@ namespace dualcontact
     double       linear_tolerance; ///< residual of each solve, relative to the load's scale
     unsigned int max_linear_iterations;
     unsigned int start_vectors; ///< solutions kept for the projected start (ProjectedStart)
+    AmgModes     amg_modes; ///< the AMG's near null space
     double       contact_zone_gap; ///< [L] S_c keeps points whose initial gap is below this
     Symmetry     symmetry;
     std::shared_ptr<const BodyShape> shape; ///< the body the Model names

@@ -27,6 +27,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <deque>
+#include <functional>
 
 namespace dualcontact
 {
@@ -43,6 +44,15 @@ namespace dualcontact
     /** @brief Keep the solution @p x of K x = b (one product with K). */
     void add(const dealii::TrilinosWrappers::SparseMatrix &K,
              const dealii::TrilinosWrappers::MPI::Vector  &x);
+
+    /**
+     * @brief The matrix changed (the active-set step holds other nodes):
+     * each kept solution passes through @p restrict (zeroing the newly
+     * constrained dofs) and G is made again with the new @p K. The old
+     * solutions stay a good span: the sets differ at a few nodes.
+     */
+    void refit(const dealii::TrilinosWrappers::SparseMatrix                         &K,
+               const std::function<void(dealii::TrilinosWrappers::MPI::Vector &)> &restrict);
 
     unsigned int size() const { return solutions.size(); }
 

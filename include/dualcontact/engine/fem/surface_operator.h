@@ -53,6 +53,14 @@ namespace dualcontact
     void                  compliance(const SurfaceField &p, SurfaceField &w) override;
     void                  stiffness(const SurfaceField &w, SurfaceField &p) override;
     /**
+     * @brief The active-set step as one elastic solve: the held nodes'
+     * lines c_k . u = gap_k, the other nodes free of traction. Its system
+     * keeps one matrix and one AMG for every set: the cells at the nodes
+     * whose line changed are assembled again (ElasticSystem::change_constraints).
+     */
+    void solve_with_contact_set(const std::vector<bool> &held, const Vector<double> &gap,
+                                SurfaceField &p, SurfaceField &w, double relative_tolerance) override;
+    /**
      * @brief The half-space's compliance on the S_c nodes (HalfSpaceCompliance),
      * the dual's preconditioner; 3D bodies only (the plane-strain kernel is
      * a logarithm, not positive).
@@ -84,7 +92,8 @@ namespace dualcontact
     std::unique_ptr<SurfaceMass<dim>>         mass; ///< quadratic simplices only
     std::unique_ptr<HalfSpaceCompliance>      green; ///< made on first use, for these nodes
     double                                    self_factor = 0; ///< green's, as fitted (0: not made)
-    std::unique_ptr<ElasticSystem<dim>>       dual, primal;
+    std::unique_ptr<ElasticSystem<dim>>       dual, primal, held; ///< held: the contact-set solves'
+    std::vector<bool>                         held_nodes; ///< the held system's set
     dealii::TrilinosWrappers::MPI::Vector     last_solution; ///< ghosted
     SolveStatistics                           stats;
     double                                    load_scale = 0; ///< the largest right-hand side solved
@@ -98,5 +107,9 @@ namespace dualcontact
     /** @brief stiffness(), its solve to @p relative_tolerance (0: the run's, see solve()). */
     void prescribe_displacement(const SurfaceField &w, SurfaceField &p, double relative_tolerance);
     void make_green();
+    /** @brief c_k . (K u)_k / A_k at every node, from the last solution's reactions. */
+    Vector<double> normal_reactions() const;
+    /** @brief The last solution's displacement at the nodes, @p n_components of the contact frame. */
+    void surface_displacement(unsigned int n_components, SurfaceField &w) const;
   };
 } // namespace dualcontact

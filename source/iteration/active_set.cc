@@ -1,0 +1,147 @@
+#include <dualcontact/iteration/scheme.h>
+
+#include <algorithm>
+
+namespace dualcontact
+{
+  namespace
+  {
+    /**
+     * The primal-dual active-set method (Hintermueller, Ito and Kunisch,
+     * 2002), a semismooth Newton method for min 1/2 <x, Ax> - <x, b> over
+     * x <= bound, in either form: each iterate is one solve of the contact
+     * problem under a fixed contact set (Formulation::solve_at_bound: x at
+     * its bound on the bound points, the residual zero on the others), and
+     * the next set follows from that solve:
+     *  - a bound point stays bound unless its residual pulls it off the
+     *    bound (r > 0: a tensile pressure in the dual form, a penetration
+     *    in the primal);
+     *  - a free point becomes bound when the solve puts it past its bound
+     *    (x > bound: a penetration in the dual form, a tensile pressure in
+     *    the primal).
+     * After an exact solve the usual rule, bind where -r + c (x - bound) > 0,
+     * is this rule for any c > 0: no constant to choose. The first set is
+     * Hertz's estimate (first_contact_set), the iteration ends when the set
+     * repeats: the next solve is the last one again and the
+     * change is zero. A new set is solved to 1e-3 of its load only (it has
+     * only to find the next set; inexact Newton), the set that repeats to
+     * the body's full accuracy. When a set comes back that was seen before,
+     * the sets cycle, and the solves go to full accuracy from then on. No
+     * step size, no estimate; normal component only (frictionless),
+     * symmetric forms.
+     */
+    class ActiveSet : public Scheme
+    {
+    public:
+      double stable_step_factor() const override { return 1.; }
+      bool   monotone() const override { return false; }
+      bool   uses_step() const override { return false; }
+      bool   handles_friction() const override { return false; }
+      bool   residual_is_solved() const override { return true; }
+      bool   iterate_may_end() const override { return !last_loose; }
+
+      void start(const SurfaceField &) override
+      {
+        at_bound.clear(), seen.clear();
+        loose = true;
+      }
+
+      bool first_iterate(Formulation &form, SurfaceField &x, SurfaceField &r) override
+      {
+        at_bound = form.at_bound_when(first_contact_set(form.gap_values()));
+        seen.push_back(at_bound);
+        solve(form, x, loose_tolerance);
+        r = residual;
+        return true;
+      }
+
+      void advance(Formulation &form, double, const SurfaceField &, SurfaceField &x) override
+      {
+        const Vector<double> &bound = form.bound();
+        std::vector<bool>     next(at_bound);
+        for (unsigned int i = 0; i < next.size(); ++i)
+          next[i] = at_bound[i] ? !(residual(i, 0) > 0) : solved(i, 0) > bound[i];
+        // A set seen before, not the current one: the sets cycle. Loose
+        // solves may cause it (a rim point's sign within their error), so
+        // the solves go to full accuracy from here. Sets that still cycle
+        // then either differ at points with r and x - bound at round-off,
+        // whose change the monitor reads as converged, or the method does
+        // not converge on this problem, which the monitor's progress check
+        // stops (it is a local Newton method).
+        if (next != at_bound && std::find(seen.begin(), seen.end(), next) != seen.end())
+          loose = false;
+        // A new set is solved loosely: the step only has to find the next
+        // one. The set that repeats is solved to the full accuracy, and
+        // then once more, which costs nothing, so that the change the
+        // driver measures is the solves' round-off.
+        const bool moved = next != at_bound;
+        at_bound         = next;
+        seen.push_back(at_bound);
+        solve(form, x, moved && loose ? loose_tolerance : 0.);
+      }
+
+      bool residual_by_linearity(SurfaceField &r) override
+      {
+        r = residual;
+        return true;
+      }
+
+    private:
+      /**
+       * The points where the stamp overlaps the undeformed body by at least
+       * half its deepest overlap. Hertz's contact radius is that of half
+       * the approach (a^2 = R delta where the overlap's is 2 R delta): exact
+       * for a paraboloid on a half-space, a flat punch's whole face, and for
+       * other bodies a start the steps correct both ways. The whole overlap
+       * would be a set too large by sqrt(2) in radius, and a step moves the
+       * rim by a few rows of nodes: the count would grow with the mesh
+       * (the ball on a block: 2, 3, 5, 6, 11 steps from 921 to 1.08M dofs).
+       */
+      static std::vector<bool> first_contact_set(const Vector<double> &gap)
+      {
+        const double      deepest = std::min(0., *std::min_element(gap.begin(), gap.end()));
+        std::vector<bool> in_contact(gap.size());
+        for (unsigned int k = 0; k < gap.size(); ++k)
+          in_contact[k] = gap[k] <= 0.5 * deepest && gap[k] <= 0;
+        return in_contact;
+      }
+
+      std::vector<bool>              at_bound; ///< this step's set
+      std::vector<std::vector<bool>> seen;     ///< every set of the run so far
+      bool                           loose = true; ///< new sets solved loosely
+      bool                           last_loose = false; ///< the last solve was a loose one
+      SurfaceField                   solved, residual; ///< the last solve's x (not projected) and r
+
+      /**
+       * A new set's solve, relative to its load. On the ball on a block at
+       * 147,027 dofs, from the whole overlap: 40 CG iterations in 6 steps
+       * at 1e-3, 48 at 1e-4, 98 with every solve to the full accuracy; at
+       * 1e-2 the sets cycled until the switch to full accuracy above ended
+       * it (22 steps, 69 iterations).
+       */
+      static constexpr double loose_tolerance = 1e-3;
+
+      /** x <- the projection of the solve under at_bound, to @p tolerance (0: the body's). */
+      void solve(Formulation &form, SurfaceField &x, const double tolerance)
+      {
+        last_loose = tolerance > 0;
+        form.solve_at_bound(at_bound, solved, residual, tolerance);
+        x = solved;
+        form.project(x);
+      }
+    };
+  } // namespace
+
+  void register_active_set(SchemeRegistry &registry)
+  {
+    registry.add({"active set",
+                  "the primal-dual active-set (semismooth Newton) step: each "
+                  "iteration solves the contact problem once with the contact set "
+                  "held fixed (on a finite body one elastic solve, its matrix and "
+                  "AMG kept across sets) and moves the set by the solve's pressure "
+                  "and penetration; ends when the set repeats; no step estimate, "
+                  "without friction",
+                  [] { return std::make_unique<ActiveSet>(); },
+                  {}});
+  }
+} // namespace dualcontact
