@@ -89,6 +89,8 @@ namespace dualcontact
       void solve_at_bound(const std::vector<bool> &at_bound, SurfaceField &p, SurfaceField &r,
                           const double relative_tolerance) override
       {
+        // at_bound_when is its own inverse here: the held points are the
+        // ones not at the bound.
         surface.solve_with_contact_set(at_bound_when(at_bound), gap, p, r, relative_tolerance);
         for (unsigned int k = 0; k < n_points(); ++k)
           r(k, 0) -= gap[k];
