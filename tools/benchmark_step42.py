@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """dualcontact against deal.II's step-42 on step-42's own scene (doc/benchmark_step42.md).
 
-  benchmark_step42.py [BUILD_DIR] [--levels 3 4 5] [--ranks 1 2]
+  benchmark_step42.py [BUILD_DIR] [--levels 3 4 5] [--ranks 1 2] [--repeats 3]
 
 Builds Debian's step-42 (package libdeal.ii-doc) under BUILD_DIR/step42 with
 its yield stress raised to 1e10, so that it stays elastic, and without its
@@ -73,7 +73,7 @@ def timed(cmd, cwd):
 def mpi(ranks, cmd):
     """@p cmd on @p ranks ranks, each rank under /usr/bin/time."""
     cmd = ["/usr/bin/time", "-f", "peak-rss-kb %M"] + cmd
-    return (["mpirun", "-np", str(ranks), "--oversubscribe"] + cmd) if ranks > 1 else cmd
+    return (dualcontact_runs.mpirun(ranks) + cmd) if ranks > 1 else cmd
 
 
 def run_step42(program, level, ranks):
@@ -111,18 +111,23 @@ def main():
     parser.add_argument("build", nargs="?", default=os.path.join(TOP, "build"))
     parser.add_argument("--levels", type=int, nargs="+", default=[3, 4, 5])
     parser.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
+    parser.add_argument("--repeats", type=int, default=3,
+                        help="runs of each program per row, taken in turn; the shortest counts")
     args = parser.parse_args()
     program = build_step42(os.path.abspath(args.build))
     results = {}
     for ranks in args.ranks:
         for level in args.levels:
-            for name, run in (("step-42", lambda: run_step42(program, level, ranks)),
-                              ("dualcontact", lambda: run_dualcontact(args.build, level, ranks))):
-                r = run()
-                results[(name, ranks, level)] = r
-                print(f"{name:12s} ranks {ranks} level {level}: {r['dofs']} dofs, force "
-                      f"{r['force']:.6g}, {r['wall']:.3g} s, {r['memory']:.0f} MB, "
-                      f"{r['steps']} iterations", flush=True)
+            for repeat in range(args.repeats):
+                for name, run in (("step-42", lambda: run_step42(program, level, ranks)),
+                                  ("dualcontact", lambda: run_dualcontact(args.build, level, ranks))):
+                    r = run()
+                    print(f"{name:12s} ranks {ranks} level {level} run {repeat + 1}: {r['dofs']} dofs, "
+                          f"force {r['force']:.6g}, {r['wall']:.3g} s, {r['memory']:.0f} MB, "
+                          f"{r['steps']} iterations", flush=True)
+                    best = results.get((name, ranks, level))
+                    if best is None or r["wall"] < best["wall"]:
+                        results[(name, ranks, level)] = r
     lines = ["# dualcontact against deal.II's step-42", "",
              f"Made by `tools/benchmark_step42.py` on {platform.node()} ({os.cpu_count()} cores). "
              "step-42's scene made elastic (yield stress 1e10, no graphical output): the unit "
@@ -133,7 +138,10 @@ def main():
              f"('{results[('dualcontact', args.ranks[0], args.levels[0])]['scheme']}', "
              "relative tolerance 1e-6): the primal-dual active-set step, each step one "
              "elastic solve with the contact set held, one matrix and one AMG for every "
-             "set (doc/theory.md section 9). Wall: the whole process. "
+             "set (doc/theory.md section 9). Wall: the whole process, the shortest of "
+             f"{args.repeats} runs of each program taken in turn (the machine is shared and "
+             "noisy; the other columns are those of that run). Open MPI without "
+             "--oversubscribe where the ranks fit the cores (dualcontact_runs.mpirun). "
              "'iterations': Newton steps of step-42, "
              "iterations of dualcontact. The error is against the limit extrapolated "
              "from the three finest levels of the same program.", "",

@@ -12,6 +12,15 @@ import summary_file  # noqa: E402
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
+def mpirun(ranks):
+    """mpirun on @p ranks ranks. --oversubscribe only for more ranks than cores:
+    with it Open MPI neither binds the ranks to cores nor lets a waiting rank
+    spin, it yields the core, and every exchange then waits on the scheduler
+    (on this 2-core machine the 107,811-dof step-42 scene took 2.3-2.8 s inside
+    dualcontact on 2 ranks with it, 1.6-2.0 s without)."""
+    return ["mpirun", "-np", str(ranks)] + (["--oversubscribe"] if ranks > (os.cpu_count() or 1) else [])
+
+
 def run(build, scene, settings, ranks=1, profile=False):
     """Run prm/SCENE with the {entry: value} overrides (VTU output off)."""
     out = tempfile.mkdtemp()
@@ -21,7 +30,7 @@ def run(build, scene, settings, ranks=1, profile=False):
         cmd += ["--set", f"{key}={value}"]
     cmd.append(os.path.join(TOP, "prm", scene))
     if ranks > 1:
-        cmd = ["mpirun", "-np", str(ranks), "--oversubscribe"] + cmd
+        cmd = mpirun(ranks) + cmd
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     summary = summary_file.load(os.path.join(out, "summary.json"))
     if not profile:

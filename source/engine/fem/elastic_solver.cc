@@ -22,13 +22,19 @@ namespace dualcontact
 
   namespace
   {
-    /** The rigid-body modes at the owned dofs, the null space the AMG needs. */
+    /**
+     * The rigid-body modes at the owned dofs, the null space the AMG needs:
+     * the dim translations first, then the rotations unless @p translations_only
+     * (then the support points are not needed, and not computed).
+     */
     template <int dim>
-    std::vector<std::vector<double>> rigid_body_modes(const FemDiscretization<dim> &space)
+    std::vector<std::vector<double>> rigid_body_modes(const FemDiscretization<dim> &space,
+                                                      const bool translations_only)
     {
       std::map<types::global_dof_index, Point<dim>> support;
-      DoFTools::map_dofs_to_support_points(*space.mapping, space.dof_handler, support);
-      const unsigned int               n_modes = dim == 3 ? 6 : 3;
+      if (!translations_only)
+        DoFTools::map_dofs_to_support_points(*space.mapping, space.dof_handler, support);
+      const unsigned int n_modes = translations_only ? dim : dim == 3 ? 6 : 3;
       std::vector<std::vector<double>> modes(n_modes, std::vector<double>(space.owned.n_elements()));
       std::vector<types::global_dof_index> dofs(space.fe.n_dofs_per_cell());
       for (const auto &cell : space.dof_handler.active_cell_iterators())
@@ -40,8 +46,10 @@ namespace dualcontact
                 {
                   const unsigned    c = space.fe.system_to_component_index(i).first;
                   const unsigned    l = space.owned.index_within_set(dofs[i]);
+                  modes[c][l]     = 1.;
+                  if (translations_only)
+                    continue;
                   const Point<dim> &x = support[dofs[i]];
-                  modes[c][l]         = 1.;
                   if (dim == 2)
                     modes[2][l] = (c == 0 ? -x[1] : x[0]);
                   else
@@ -122,14 +130,13 @@ namespace dualcontact
   void ElasticSystem<dim>::add_cells(const std::vector<typename DoFHandler<dim>::active_cell_iterator> &cells,
                                      const AffineConstraints<double> &c, const double sign)
   {
-    const Quadrature<dim> quadrature = space.cell_quadrature(space.fe.degree + 1);
-    FEValues<dim>     fv(*space.mapping, space.fe, quadrature, update_gradients | update_JxW_values);
+    CellStiffness<dim> stiffness(*space.mapping, space.fe, space.cell_quadrature(space.fe.degree + 1),
+                                 space.shear_modulus, space.poisson_ratio, space.mean_dilatation);
     std::vector<types::global_dof_index> dofs(space.fe.n_dofs_per_cell());
     FullMatrix<double>                   k;
     for (const auto &cell : cells)
       {
-        fv.reinit(cell);
-        elastic_cell_matrix(fv, space.shear_modulus, space.poisson_ratio, space.mean_dilatation, k);
+        k = stiffness.of(cell);
         k *= sign;
         cell->get_dof_indices(dofs);
         c.distribute_local_to_global(k, dofs, matrix);
@@ -187,9 +194,7 @@ namespace dualcontact
     // deal.II 9.4 passes only constant modes; elasticity wants the
     // rotations too, so the null space is handed to ML directly (the
     // translations come first: 'translations' keeps those alone).
-    auto modes = rigid_body_modes(space);
-    if (parameters.amg_modes == AmgModes::translations)
-      modes.resize(dim);
+    const auto modes = rigid_body_modes(space, parameters.amg_modes == AmgModes::translations);
     null_space = std::make_unique<Epetra_MultiVector>(matrix.trilinos_matrix().RowMap(), modes.size());
     for (unsigned m = 0; m < modes.size(); ++m)
       for (unsigned l = 0; l < space.owned.n_elements(); ++l)

@@ -41,6 +41,29 @@ namespace dualcontact
   }
 
   template <int dim>
+  CellStiffness<dim>::CellStiffness(const Mapping<dim> &mapping, const FiniteElement<dim> &fe,
+                                    const Quadrature<dim> &quadrature, const double G,
+                                    const double nu, const bool mean_dilatation)
+    : fe_values(mapping, fe, quadrature, update_gradients | update_JxW_values)
+    , shear_modulus(G)
+    , poisson_ratio(nu)
+    , mean_dilatation(mean_dilatation)
+  {}
+
+  template <int dim>
+  const FullMatrix<double> &CellStiffness<dim>::of(const typename Triangulation<dim>::cell_iterator &cell)
+  {
+    fe_values.reinit(cell);
+    if (!has_matrix || fe_values.get_cell_similarity() != CellSimilarity::translation)
+      {
+        elastic_cell_matrix(fe_values, shear_modulus, poisson_ratio, mean_dilatation, k);
+        has_matrix = true;
+        ++computed;
+      }
+    return k;
+  }
+
+  template <int dim>
   SymmetricTensor<2, dim> stress(const Tensor<2, dim> &grad_u, const double G, const double nu)
   {
     const SymmetricTensor<2, dim> eps = symmetrize(grad_u);
@@ -49,6 +72,8 @@ namespace dualcontact
 
   template void elastic_cell_matrix<2>(const FEValues<2> &, double, double, bool, FullMatrix<double> &);
   template void elastic_cell_matrix<3>(const FEValues<3> &, double, double, bool, FullMatrix<double> &);
+  template class CellStiffness<2>;
+  template class CellStiffness<3>;
   template SymmetricTensor<2, 2> stress<2>(const Tensor<2, 2> &, double, double);
   template SymmetricTensor<2, 3> stress<3>(const Tensor<2, 3> &, double, double);
 } // namespace dualcontact

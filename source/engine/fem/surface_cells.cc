@@ -38,8 +38,8 @@ namespace dualcontact
               cell->face(f)->get_dof_indices(face_dofs);
               surface_dofs.insert(face_dofs.begin(), face_dofs.end());
             }
-    const Quadrature<dim> quadrature = space.cell_quadrature(fe.degree + 1);
-    FEValues<dim>     fv(*space.mapping, fe, quadrature, update_gradients | update_JxW_values);
+    CellStiffness<dim> stiffness(*space.mapping, fe, space.cell_quadrature(fe.degree + 1),
+                                 space.shear_modulus, space.poisson_ratio, space.mean_dilatation);
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
     for (const auto &cell : space.dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -47,11 +47,8 @@ namespace dualcontact
           cell->get_dof_indices(dofs);
           if (std::none_of(dofs.begin(), dofs.end(), [&](auto d) { return surface_dofs.count(d) > 0; }))
             continue;
-          fv.reinit(cell);
-          FullMatrix<double> k;
-          elastic_cell_matrix(fv, space.shear_modulus, space.poisson_ratio, space.mean_dilatation, k);
           cells.push_back(cell);
-          matrices.push_back(k);
+          matrices.push_back(stiffness.of(cell));
         }
   }
 

@@ -35,6 +35,44 @@ namespace dualcontact
   void elastic_cell_matrix(const dealii::FEValues<dim> &fe_values, double shear_modulus,
                            double poisson_ratio, bool mean_dilatation, dealii::FullMatrix<double> &k);
 
+  /**
+   * @brief elastic_cell_matrix() over a sequence of cells, computed again
+   * only when a cell is not a translation of the one before.
+   *
+   * On a translated cell deal.II's FEValues keeps the mapping's data (the
+   * Jacobians, JxW and the transformed gradients) from the cell before, so
+   * the matrix would come out the same to the last bit; reusing it skips
+   * the quadrature loop. On a globally refined block that is nearly every
+   * cell (tests/unit/engine/fem/cell_stiffness.cc). A mapping of degree
+   * above one never reports a translation, nor does deal.II on more than
+   * one thread (it stops looking, so that results do not depend on the
+   * order threads meet the cells); then every cell is computed. dualcontact
+   * runs one thread per rank.
+   */
+  template <int dim>
+  class CellStiffness
+  {
+  public:
+    CellStiffness(const dealii::Mapping<dim> &mapping, const dealii::FiniteElement<dim> &fe,
+                  const dealii::Quadrature<dim> &quadrature, double shear_modulus,
+                  double poisson_ratio, bool mean_dilatation);
+
+    /** The stiffness of @p cell; valid until the next call. */
+    const dealii::FullMatrix<double> &
+    of(const typename dealii::Triangulation<dim>::cell_iterator &cell);
+
+    /** How many cells were computed rather than reused, since construction. */
+    unsigned int n_computed() const { return computed; }
+
+  private:
+    dealii::FEValues<dim>      fe_values;
+    const double               shear_modulus, poisson_ratio;
+    const bool                 mean_dilatation;
+    dealii::FullMatrix<double> k;
+    bool                       has_matrix = false;
+    unsigned int               computed   = 0;
+  };
+
   /** @brief sigma = lambda tr(eps) I + 2 G eps, eps the symmetric part of @p grad_u. */
   template <int dim>
   dealii::SymmetricTensor<2, dim> stress(const dealii::Tensor<2, dim> &grad_u,
