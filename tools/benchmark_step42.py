@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """dualcontact against deal.II's step-42 on step-42's own scene (doc/benchmark_step42.md).
 
-  benchmark_step42.py [BUILD_DIR] [--levels 3 4 5] [--ranks 1 2] [--repeats 3]
+  benchmark_step42.py [BUILD_DIR] [--levels 3 4 5] [--ranks 1 2] [--repeats 5]
 
 Builds Debian's step-42 (package libdeal.ii-doc) under BUILD_DIR/step42 with
 its yield stress raised to 1e10, so that it stays elastic, and without its
@@ -60,20 +60,23 @@ def build_step42(build):
     return program
 
 
-def timed(cmd, cwd):
-    """Run @p cmd; (stdout, wall seconds, the largest rank's peak resident set in MB,
-    measured alike for both programs by the kernel through /usr/bin/time)."""
-    start = time.time()
-    run = subprocess.run(cmd, cwd=cwd, env=ENV, check=True, capture_output=True, text=True)
-    wall = time.time() - start
-    peaks = [int(kb) for kb in re.findall(r"peak-rss-kb (\d+)", run.stderr)]
+def timed(ranks, cmd, cwd):
+    """Run @p cmd on @p ranks ranks, each rank under /usr/bin/time; (stdout, wall
+    seconds, the largest rank's peak resident set in MB, measured alike for both
+    programs by the kernel). Each rank appends its line to one file: through
+    mpirun the ranks' stderr may interleave within a line."""
+    with tempfile.NamedTemporaryFile(suffix=".rss") as peaks_file:
+        cmd = ["/usr/bin/time", "-a", "-o", peaks_file.name, "-f", "peak-rss-kb %M"] + cmd
+        if ranks > 1:
+            cmd = dualcontact_runs.mpirun(ranks) + cmd
+        start = time.time()
+        run = subprocess.run(cmd, cwd=cwd, env=ENV, check=True, capture_output=True, text=True)
+        wall = time.time() - start
+        with open(peaks_file.name) as f:
+            peaks = [int(kb) for kb in re.findall(r"peak-rss-kb (\d+)", f.read())]
+    if len(peaks) != ranks:
+        sys.exit(f"benchmark_step42.py: {len(peaks)} peak-memory lines from {ranks} rank(s): {cmd}")
     return run.stdout, wall, max(peaks) / 1024.
-
-
-def mpi(ranks, cmd):
-    """@p cmd on @p ranks ranks, each rank under /usr/bin/time."""
-    cmd = ["/usr/bin/time", "-f", "peak-rss-kb %M"] + cmd
-    return (dualcontact_runs.mpirun(ranks) + cmd) if ranks > 1 else cmd
 
 
 def run_step42(program, level, ranks):
@@ -84,7 +87,7 @@ def run_step42(program, level, ranks):
                 "set number of cycles = 1\nset refinement strategy = global\n"
                 "set obstacle = sphere\nset output directory = out\n")
     os.makedirs(os.path.join(work, "out"), exist_ok=True)
-    out, wall, rss = timed(mpi(ranks, [program, "run.prm"]), work)
+    out, wall, rss = timed(ranks, [program, "run.prm"], work)
     force = float(re.findall(r"Contact force = (\S+)", out)[-1])
     dofs = int(re.findall(r"Number of degrees of freedom: (\d+)", out)[-1])
     newton = len(re.findall(r"Newton iteration", out))
@@ -97,7 +100,7 @@ def run_dualcontact(build, level, ranks):
            "--set", f"Body/Finite element/Global refinements={level}",
            "--set", "Body/Finite element/Local refinements=0",
            "--set", "Output/Write VTU=false", os.path.join(TOP, "prm", "step42_cube.prm")]
-    _, wall, rss = timed(mpi(ranks, cmd), TOP)
+    _, wall, rss = timed(ranks, cmd, TOP)
     s = summary_file.load(os.path.join(out_dir, "summary.json"))
     return {"dofs": s["dofs"], "force": s["total_force"], "wall": wall,
             "memory": rss, "steps": s["iterations"], "solves": s["elastic_solves"],
@@ -111,7 +114,7 @@ def main():
     parser.add_argument("build", nargs="?", default=os.path.join(TOP, "build"))
     parser.add_argument("--levels", type=int, nargs="+", default=[3, 4, 5])
     parser.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
-    parser.add_argument("--repeats", type=int, default=3,
+    parser.add_argument("--repeats", type=int, default=5,
                         help="runs of each program per row, taken in turn; the shortest counts")
     args = parser.parse_args()
     program = build_step42(os.path.abspath(args.build))

@@ -159,6 +159,13 @@ def main():
               "fitted to the body by one elastic solve (doc/theory.md section 7); an iteration costs "
               "one elastic solve once the contact set has settled, two while it changes (the "
               "residual by linearity, doc/theory.md section 6), with or without it.", ""]
+    sweep(build, "ball_block.prm", "Body/Finite element/Global refinements", (2, 3, 4, 5),
+          {"Solver/Scheme": "active set", "Solver/Tolerance": 1e-6,
+           "Solver/Tolerance meaning": "relative"},
+          "dofs", lines, "FEM ball on a block, Q1 dual, the active-set step")
+    lines += ["Each iteration of the active-set step is one elastic solve with the contact set held, "
+              "on one matrix and one AMG for every set (doc/theory.md section 9); the contact solve "
+              "includes building them, which at the finest row is most of it (doc/scaling_fem_cost.md).", ""]
     fem_cost(build, (2, 3, 4, 5), 1, lines)
     with open(os.path.join(TOP, "doc", "scaling.md"), "w") as f:
         f.write("\n".join(lines))
