@@ -59,6 +59,13 @@ def sweep(build, scene, key, levels, settings, unknowns, lines, title):
     return rows
 
 
+def fem_sweep(build, scheme, lines, what):
+    """The ball on a block, Q1 dual to 1e-6 relative, by @p scheme on global refinements 2-5."""
+    sweep(build, "ball_block.prm", "Body/Finite element/Global refinements", (2, 3, 4, 5),
+          {"Solver/Scheme": scheme, "Solver/Tolerance": 1e-6, "Solver/Tolerance meaning": "relative"},
+          "dofs", lines, f"FEM ball on a block, Q1 dual, {what}")
+
+
 def fem_cost(build, levels, ranks, lines):
     """The FEM dual's contact solve in cold solves, level by level: the
     preconditioned conjugate gradients, then the active-set step."""
@@ -147,22 +154,14 @@ def main():
                   f"{by_m[256][3]:.3g} s (target 0.3 s), M = 1024 in {by_m[1024][3]:.3g} s (target 5 s), "
                   f"M = {biggest} at {by_m[biggest][5]:.0f} MB peak (target: M = 2048 within 2 GB), "
                   f"at most {max(r[1] for r in table)} iterations (target 150).", ""]
-    sweep(build, "ball_block.prm", "Body/Finite element/Global refinements", (2, 3, 4, 5),
-          {"Solver/Scheme": "conjugate gradient", "Solver/Tolerance": 1e-6,
-           "Solver/Tolerance meaning": "relative"},
-          "dofs", lines, "FEM ball on a block, Q1 dual, conjugate gradients")
-    sweep(build, "ball_block.prm", "Body/Finite element/Global refinements", (2, 3, 4, 5),
-          {"Solver/Scheme": "preconditioned conjugate gradient", "Solver/Tolerance": 1e-6,
-           "Solver/Tolerance meaning": "relative"},
-          "dofs", lines, "FEM ball on a block, Q1 dual, preconditioned with the half-space compliance")
+    fem_sweep(build, "conjugate gradient", lines, "conjugate gradients")
+    fem_sweep(build, "preconditioned conjugate gradient", lines,
+              "preconditioned with the half-space compliance")
     lines += ["The preconditioner is the half-space's compliance on the S_c nodes, its self terms "
               "fitted to the body by one elastic solve (doc/theory.md section 7); an iteration costs "
               "one elastic solve once the contact set has settled, two while it changes (the "
               "residual by linearity, doc/theory.md section 6), with or without it.", ""]
-    sweep(build, "ball_block.prm", "Body/Finite element/Global refinements", (2, 3, 4, 5),
-          {"Solver/Scheme": "active set", "Solver/Tolerance": 1e-6,
-           "Solver/Tolerance meaning": "relative"},
-          "dofs", lines, "FEM ball on a block, Q1 dual, the active-set step")
+    fem_sweep(build, "active set", lines, "the active-set step")
     lines += ["Each iteration of the active-set step is one elastic solve with the contact set held, "
               "on one matrix and one AMG for every set (doc/theory.md section 9); the contact solve "
               "includes building them, which at the finest row is most of it (doc/scaling_fem_cost.md).", ""]
