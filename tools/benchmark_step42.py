@@ -118,7 +118,7 @@ def main():
                         help="runs of each program per row, taken in turn; the shortest counts")
     args = parser.parse_args()
     program = build_step42(os.path.abspath(args.build))
-    results = {}
+    results, walls = {}, {}
     for ranks in args.ranks:
         for level in args.levels:
             for repeat in range(args.repeats):
@@ -128,6 +128,7 @@ def main():
                     print(f"{name:12s} ranks {ranks} level {level} run {repeat + 1}: {r['dofs']} dofs, "
                           f"force {r['force']:.6g}, {r['wall']:.3g} s, {r['memory']:.0f} MB, "
                           f"{r['steps']} iterations", flush=True)
+                    walls.setdefault((name, ranks, level), []).append(r["wall"])
                     best = results.get((name, ranks, level))
                     if best is None or r["wall"] < best["wall"]:
                         results[(name, ranks, level)] = r
@@ -180,10 +181,15 @@ def main():
                      f"{a['steps']} Newton steps; of its time, "
                      f"{b['setup']:.2f} s went to the mesh, the matrix and the AMG, {b['solve_s']:.2f} s "
                      "to the elastic solves.")
-    ratio = max(results[("dualcontact", r, finest)]["wall"] / results[("step-42", r, finest)]["wall"]
-                for r in args.ranks)
-    lines += [f"- The target of issue 8 (3 times faster than step-42 at the same mesh) is "
-              f"{'met' if ratio <= 1 / 3 else 'not met'}. Both programs take the same "
+    verdicts = []
+    for r in args.ranks:
+        ratio = results[("dualcontact", r, finest)]["wall"] / results[("step-42", r, finest)]["wall"]
+        # The runs taken in turn, pair by pair: each pair met the same machine.
+        pairs = sorted(b / a for a, b in zip(walls[("step-42", r, finest)], walls[("dualcontact", r, finest)]))
+        verdicts.append(f"{'met' if ratio <= 1 / 3 else 'not met'} on {r} rank(s) ({ratio:.2f}; "
+                        f"run by run {pairs[0]:.2f} to {pairs[-1]:.2f}, median {pairs[len(pairs) // 2]:.2f})")
+    lines += [f"- The target of issue 8 (3 times faster than step-42 at the same mesh, L = {finest}) is "
+              f"{', '.join(verdicts)}. Both programs take the same "
               "kind of step: a Newton step of the active-set method, one elastic solve with "
               "the contact set held. step-42 assembles its matrix and builds its AMG again "
               "at every step and solves each step to 1e-2 of its Newton residual. dualcontact "
