@@ -24,9 +24,10 @@ namespace dualcontact
      * Hertz's estimate (first_contact_set), the iteration ends when the set
      * repeats: the next solve is the last one again and the
      * change is zero. A new set is solved to 1e-3 of its load only (it has
-     * only to find the next set; inexact Newton), the set that repeats to
-     * the body's full accuracy. When a set comes back that was seen before,
-     * the sets cycle, and the solves go to full accuracy from then on. No
+     * only to find the next set; inexact Newton), and moves a point only by
+     * more than that error; the set that repeats, and every set after it,
+     * to the body's full accuracy. When a set comes back that was seen
+     * before, the sets cycle, and the solves go to full accuracy too. No
      * step size, no estimate; normal component only (frictionless),
      * symmetric forms.
      */
@@ -57,10 +58,17 @@ namespace dualcontact
 
       void advance(Formulation &form, double, const SurfaceField &, SurfaceField &x) override
       {
-        const Vector<double> &bound = form.bound();
+        // After a loose solve a point changes side only by more than that
+        // solve's error (its tolerance times the field's largest value): a
+        // rim point within it would flip on the error alone, and flip back.
+        // Such points are decided by the full-accuracy solve that follows
+        // when no point moves.
+        const Vector<double> &bound    = form.bound();
+        const double          r_margin = last_loose ? loose_tolerance * max_normal(residual) : 0.;
+        const double          x_margin = last_loose ? loose_tolerance * max_normal(solved) : 0.;
         std::vector<bool>     next(at_bound);
         for (unsigned int i = 0; i < next.size(); ++i)
-          next[i] = at_bound[i] ? !(residual(i, 0) > 0) : solved(i, 0) > bound[i];
+          next[i] = at_bound[i] ? !(residual(i, 0) > r_margin) : solved(i, 0) > bound[i] + x_margin;
         // A set seen before, not the current one: the sets cycle. Loose
         // solves may cause it (a rim point's sign within their error), so
         // the solves go to full accuracy from here. Sets that still cycle
@@ -121,10 +129,18 @@ namespace dualcontact
        */
       static constexpr double loose_tolerance = 1e-3;
 
-      /** x <- the projection of the solve under at_bound, to @p tolerance (0: the body's). */
+      static double max_normal(const SurfaceField &f) { return f.component(0).linfty_norm(); }
+
+      /**
+       * x <- the projection of the solve under at_bound, to @p tolerance
+       * (0: the body's). After the first full-accuracy solve every set is
+       * solved so: the sets that follow differ at a few rim points, and a
+       * loose solve of one would only have to be repeated.
+       */
       void solve(Formulation &form, SurfaceField &x, const double tolerance)
       {
         last_loose = tolerance > 0;
+        loose      = loose && last_loose;
         form.solve_at_bound(at_bound, solved, residual, tolerance);
         x = solved;
         form.project(x);
