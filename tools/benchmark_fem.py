@@ -25,6 +25,12 @@ def run(build, settings):
         "Stamp/Shape": "paraboloid", "Output/Profile iterations": 1, **settings})
 
 
+def cold_solve_ratio(s):
+    """The whole contact solve (with its matrix and AMG) over one whole cold
+    elastic solve: the same matrix and AMG, then the first solve, from zero."""
+    return s["contact_solve_seconds"] / max(s["assembly_seconds"] + s["first_solve_seconds"], 1e-12)
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("build", nargs="?", default=os.path.join(TOP, "build"))
@@ -92,10 +98,11 @@ def main():
 
     rows = []
     for label, _, s in results:
-        ratio = s["contact_solve_seconds"] / max(s["first_solve_seconds"], 1e-12)
+        ratio = cold_solve_ratio(s)
         rows.append(f"| {label} | {s['dofs']} | {s['contact_nodes']} | {s['iterations']} "
                     f"| {s['elastic_solves']} | {s['wall_seconds']:.1f} | {s['peak_memory_mb']:.0f} "
-                    f"| {ratio:.0f} | {s['total_force']:.6f} | {s['error_total_force']:+.2e} "
+                    f"| {ratio:.0f} | {s['linear_iterations'] / max(s['first_solve_iterations'], 1):.0f} "
+                    f"| {s['total_force']:.6f} | {s['error_total_force']:+.2e} "
                     f"| {s['total_force'] / f_ref - 1:+.2e} |")
 
     # Where the time goes, from the finest run.
@@ -126,7 +133,7 @@ def main():
             " -> ".join(str(r[2]["dofs"]) for r in q1) + " dofs (Q1): the stable dual "
             "step shrinks like h (doc/theory.md section 5), and so the ratio to one cold solve "
             "grows, " + " -> ".join(
-                f"{r[2]['contact_solve_seconds'] / r[2]['first_solve_seconds']:.0f}" for r in q1) +
+                f"{cold_solve_ratio(r[2]):.0f}" for r in q1) +
             ".")
     all_runs = {r[0]: r[2] for r in results}
     pairs = [(l.replace(", accelerated", ""), l) for l in all_runs
@@ -160,15 +167,16 @@ def main():
         "one MPI rank. Scene: `prm/ball_block.prm` with a paraboloid stamp (R = 1, "
         "delta = 0.05, Hertz a = 0.224, P = 0.0426), quarter model of a block 4 x 4 x 2 "
         "fixed at its base, 2 local refinements within r = 0.4. 'ratio' is the whole "
-        "contact solve (step estimate and iterations) over the first, cold elastic solve "
-        "on the same mesh (it counts the elastic solves of the step estimate and the "
-        "iteration). 'err Hertz' is the total force against Hertz's half-space "
+        "contact solve (its matrix and AMG, the step estimate and the iterations) over "
+        "one whole cold elastic solve on the same mesh (the same matrix and AMG, then the "
+        "run's first solve, from zero); 'CG ratio' the CG iterations of all its elastic "
+        "solves over those of that first one, which machine noise cannot move. 'err Hertz' is the total force against Hertz's half-space "
         "value; 'err finest' against the finest run of the sweep "
         f"({finest[0]}).",
         "",
         "| run | dofs | contact nodes | iterations | solves | wall s | peak MB | ratio "
-        "| total force | err Hertz | err finest |",
-        "|" + "---|" * 11,
+        "| CG ratio | total force | err Hertz | err finest |",
+        "|" + "---|" * 12,
         *rows,
         "",
         breakdown,
@@ -176,8 +184,7 @@ def main():
         *[f + "\n" for f in findings],
         "The raw summaries of these runs are in `benchmark_fem_runs.json` (written with "
         "`--cache doc/benchmark_fem_runs.json`, which also lets an interrupted sweep "
-        "resume or a new row be added without re-running the others; this table's "
-        "sweep was resumed once that way, and its accelerated rows were added later). The plot "
+        "resume or a new row be added without re-running the others). The plot "
         "`figures/benchmark_fem.png` shows the force error against the finest run "
         "over wall time.",
         "",

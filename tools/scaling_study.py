@@ -14,7 +14,8 @@ the peak resident memory; then the least-squares exponent p of
 time ~ n^p and memory ~ n^p over the rows (memory above the process's own
 floor, the smallest run's). Last, the FEM contact solve's cost in cold
 elastic solves (the preconditioned dual, and the active-set step): its CG
-iterations over those of a cold solve, and its time over that solve's; --part fem-cost
+iterations over those of a cold solve, and its time over that solve's (the
+solves alone, and the whole, matrix and AMG on both sides); --part fem-cost
 makes that table alone (to doc/scaling_fem_cost.md), with the levels
 --two-ranks on two ranks after it (6 refinements: 1.2 million dofs).
 """
@@ -68,12 +69,20 @@ def fem_sweep(build, scheme, lines, what):
 
 def fem_cost(build, levels, ranks, lines):
     """The FEM dual's contact solve in cold solves, level by level: the
-    preconditioned conjugate gradients, then the active-set step."""
+    preconditioned conjugate gradients, then the active-set step.
+
+    A cold solve is what one elastic solve of the body costs from nothing:
+    its matrix and AMG, then CG from zero to the linear tolerance. The
+    conjugate-gradient run measures it (its first solve is a full one from
+    zero, on the dual's system of the same mesh); both schemes are set
+    against it, in CG iterations and in wall time two ways: the solves
+    alone, and the whole contact solve (which builds its own matrix and AMG)
+    against the whole cold solve."""
     lines += [f"## FEM contact solve in cold elastic solves ({ranks} rank(s))", "",
               "| dofs | contact nodes | scheme | iterations | elastic solves | CG iterations | "
-              "CG in the cold solve | CG ratio | contact solve s | cold solve s | time ratio | "
-              "matrices and AMG s | peak MB |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+              "CG in the cold solve | CG ratio | contact solve s | of it matrices and AMG s | "
+              "cold solve's CG s | time ratio, solves | time ratio, whole | peak MB |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for level in levels:
         cold = None
         for scheme in ("preconditioned conjugate gradient", "active set"):
@@ -82,28 +91,34 @@ def fem_cost(build, levels, ranks, lines):
                                       "Solver/Scheme": scheme,
                                       "Solver/Tolerance": 1e-6, "Solver/Tolerance meaning": "relative"},
                                      ranks=ranks)
-            # The cold solve is the conjugate-gradient run's first, a full
-            # solve from zero; the active-set step's first is a loose one.
-            own = cold is None
-            if own:
-                cold = (s["first_solve_iterations"], s["first_solve_seconds"])
-            time_ratio = f"{s['contact_solve_seconds'] / cold[1]:.1f}" if own else "-"
+            if cold is None:
+                cold = {"cg": s["first_solve_iterations"], "cg_s": s["first_solve_seconds"]}
+            # A cold solve builds the same matrix and AMG as the scheme's
+            # run (the contact lines change a few rows only): taken from
+            # that run, so that two runs' noise stays out of the ratio.
+            solves_s = s["contact_solve_seconds"] - s["assembly_seconds"]
+            whole_cold_s = s["assembly_seconds"] + cold["cg_s"]
             lines.append(f"| {s['dofs']} | {s['contact_nodes']} | {scheme} | {s['iterations']} | "
-                         f"{s['elastic_solves']} | {s['linear_iterations']} | {cold[0]} | "
-                         f"{s['linear_iterations'] / cold[0]:.1f} | {s['contact_solve_seconds']:.3g} | "
-                         f"{cold[1]:.3g} | {time_ratio} | {s['assembly_seconds']:.3g} | "
+                         f"{s['elastic_solves']} | {s['linear_iterations']} | {cold['cg']} | "
+                         f"{s['linear_iterations'] / cold['cg']:.1f} | {s['contact_solve_seconds']:.3g} | "
+                         f"{s['assembly_seconds']:.3g} | {cold['cg_s']:.3g} | "
+                         f"{solves_s / cold['cg_s']:.1f} | {s['contact_solve_seconds'] / whole_cold_s:.2f} | "
                          f"{s['peak_memory_mb']:.0f} |")
             print(lines[-1], flush=True)
     lines += ["", "The ball on a block (prm/ball_block.prm), Q1, the dual to 1e-6 relative, by "
               "conjugate gradients preconditioned with the half-space's compliance on S_c "
-              "(doc/theory.md section 7) and by the active-set step (section 9). 'CG ratio': the "
-              "CG iterations of all the contact solve's elastic solves over those of one cold "
-              "solve, the conjugate-gradient run's first (a full solve from zero; the active-set "
-              "step's first solve is a loose one); 'time ratio' the same in wall time, given "
-              "only where both come from the same run. The contact solve also builds its "
-              "system's matrix and AMG, listed apart. Each solve starts from the projection of "
-              "its answer onto the last twelve solutions and stops at the linear tolerance "
-              "(1e-10) times the load's scale (section 8). Issue 8's target is a ratio of 3.", ""]
+              "(doc/theory.md section 7) and by the active-set step (section 9). The cold solve "
+              "is one elastic solve of the body from nothing: its matrix and AMG, then CG from "
+              "zero, which the conjugate-gradient run's first solve is (a full one; the "
+              "active-set step's first is a loose one). 'CG ratio': the CG iterations of all the "
+              "contact solve's elastic solves over those of the cold solve. 'time ratio, solves': "
+              "the contact solve less its matrices and AMG, over the cold solve's CG. 'time ratio, "
+              "whole': the whole contact solve, which builds its own matrix and AMG, over the whole "
+              "cold solve, the same matrices and AMG (the row's own, so that one run's build time "
+              "stands on both sides) and the cold CG. Single runs on a shared machine, whose "
+              "times vary by up to 30 %. Each solve starts from the projection of its answer onto the last twelve "
+              "solutions and stops at the linear tolerance (1e-10) times the load's scale "
+              "(section 8). Issue 8's target is a ratio of 3.", ""]
 
 
 def main():
