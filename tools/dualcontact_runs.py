@@ -31,7 +31,16 @@ def run(build, scene, settings, ranks=1, profile=False):
     cmd.append(os.path.join(TOP, "prm", scene))
     if ranks > 1:
         cmd = mpirun(ranks) + cmd
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    # A study's run may take minutes: the run's description (its size), its
+    # progress lines and the line that ends the iteration go on to the
+    # screen, indented under the study's own lines.
+    with subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True) as child:
+        for line in child.stdout:
+            text = line.strip()
+            if text.startswith(("iteration ", "converged after", "NOT converged")) or " iteration, " in text:
+                print("    " + text, flush=True)
+    if child.returncode != 0:
+        raise subprocess.CalledProcessError(child.returncode, cmd)
     summary = summary_file.load(os.path.join(out, "summary.json"))
     if not profile:
         return summary
