@@ -1,5 +1,6 @@
 #include <dualcontact/engine/fem/discretization.h>
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
@@ -53,6 +54,25 @@ namespace dualcontact
   std::unique_ptr<dealii::FiniteElement<dim>> FemDiscretization<dim>::scalar_element() const
   {
     return lagrange_element<dim>(simplex, fe.degree);
+  }
+
+  template <int dim>
+  bool FemDiscretization<dim>::rows_come_in_nodes() const
+  {
+    // FESystem numbers a support point's components together: the owned
+    // row l holds component l mod dim wherever that layout holds.
+    bool                                         blocked = owned.n_elements() % dim == 0;
+    std::vector<dealii::types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (blocked && cell->is_locally_owned())
+        {
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < dofs.size(); ++i)
+            if (owned.is_element(dofs[i]) &&
+                owned.index_within_set(dofs[i]) % dim != fe.system_to_component_index(i).first)
+              blocked = false;
+        }
+    return dealii::Utilities::MPI::min(blocked ? 1 : 0, comm) == 1;
   }
 
   template <int dim>

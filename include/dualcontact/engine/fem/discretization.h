@@ -38,6 +38,12 @@ namespace dualcontact
 
     /** @brief One scalar component of the space: FE_Q or FE_SimplexP of the same degree. */
     std::unique_ptr<dealii::FiniteElement<dim>> scalar_element() const;
+    /**
+     * @brief Whether, on every rank, the owned rows come node by node: each
+     * node's dim components are consecutive rows in component order. ML's
+     * 'PDE equations' = dim (it aggregates nodes, not single dofs) assumes it.
+     */
+    bool rows_come_in_nodes() const;
     /** @brief Gauss quadrature with @p n points per direction, for the cells' shape. */
     dealii::Quadrature<dim> cell_quadrature(unsigned int n) const;
     /** @brief The same on the cells' faces. */

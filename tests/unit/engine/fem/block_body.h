@@ -10,7 +10,7 @@
 #include <dualcontact/engine/fem/surface_operator.h>
 #include <dualcontact/parameters/scene.h>
 
-#include <deal.II/base/utilities.h>
+#include "scene_entries.h"
 
 #include <iostream>
 #include <memory>
@@ -33,24 +33,11 @@ namespace test
   inline std::unique_ptr<BlockBody>
   block_body(const std::vector<std::pair<std::string, std::string>> &entries)
   {
-    ParameterHandler prm;
-    SceneParameters::declare(prm);
-    prm.enter_subsection("Body");
-    prm.set("Model", "block");
-    prm.enter_subsection("Finite element");
+    std::vector<std::pair<std::string, std::string>> full{{"Body/Model", "block"}};
     for (const auto &[path, value] : entries)
-      {
-        const auto parts = dealii::Utilities::split_string_list(path, '/');
-        for (unsigned i = 0; i + 1 < parts.size(); ++i)
-          prm.enter_subsection(parts[i]);
-        prm.set(parts.back(), value);
-        for (unsigned i = 0; i + 1 < parts.size(); ++i)
-          prm.leave_subsection();
-      }
-    prm.leave_subsection();
-    prm.leave_subsection();
-    auto made = std::make_unique<BlockBody>();
-    made->scene.parse(prm, [](const std::string &e) { return e; });
+      full.emplace_back("Body/Finite element/" + path, value);
+    auto made   = std::make_unique<BlockBody>();
+    made->scene = scene_with(full);
     const auto        &fe     = made->scene.body.fe;
     const EntryLocator locate = [](const std::string &e) { return e; };
     made->body = std::make_unique<FemSurfaceOperator<3>>(fe, MeshContext{"", locate, fe.symmetry},

@@ -20,6 +20,7 @@
 #include <deal.II/grid/grid_tools.h>
 
 #include "../../check.h"
+#include "scene_entries.h"
 
 using namespace dualcontact;
 using namespace dealii;
@@ -28,26 +29,7 @@ namespace
 {
   const EntryLocator locate = [](const std::string &e) { return e; };
 
-  SceneParameters scene_with(const std::vector<std::pair<std::string, std::string>> &entries)
-  {
-    ParameterHandler prm;
-    SceneParameters::declare(prm);
-    for (const auto &[path, value] : entries)
-      {
-        const auto slash = path.rfind('/');
-        std::vector<std::string> sections;
-        for (std::size_t b = 0, e; (e = path.find('/', b)) != std::string::npos && e <= slash; b = e + 1)
-          sections.push_back(path.substr(b, e - b));
-        for (const auto &s : sections)
-          prm.enter_subsection(s);
-        prm.set(path.substr(slash + 1), value);
-        for (std::size_t i = 0; i < sections.size(); ++i)
-          prm.leave_subsection();
-      }
-    SceneParameters scene;
-    scene.parse(prm, locate);
-    return scene;
-  }
+  using test::scene_with;
 
   /** Volume and S_c area of the hemisphere after @p refinements, with a Q2 mapping. */
   std::pair<double, double> hemisphere_measures(const unsigned refinements)
