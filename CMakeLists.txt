@@ -57,9 +57,15 @@ target_precompile_headers(dualcontact_lib PRIVATE
   <deal.II/grid/tria.h> <deal.II/dofs/dof_handler.h> <deal.II/fe/fe_values.h>
   <map> <memory> <string> <vector>)
 
-add_executable(dualcontact app/main.cc)
-target_link_libraries(dualcontact dualcontact_lib)
-deal_ii_setup_target(dualcontact)
+# The solver, and the command users run: a launcher that sets the C
+# library's huge-page tunable and becomes the solver (app/launcher.cc).
+add_executable(dualcontact_solver app/main.cc)
+set_target_properties(dualcontact_solver PROPERTIES OUTPUT_NAME dualcontact-solver)
+target_link_libraries(dualcontact_solver dualcontact_lib)
+deal_ii_setup_target(dualcontact_solver)
+add_executable(dualcontact app/launcher.cc)
+target_include_directories(dualcontact PRIVATE include)
+add_dependencies(dualcontact dualcontact_solver)
 
 # A study program on the library (doc/fig3_breakdown.md), built and tested
 # with the rest so it cannot rot.

@@ -60,7 +60,7 @@ def build_step42(build):
     return program
 
 
-def timed(ranks, cmd, cwd):
+def timed(ranks, cmd, cwd, env=ENV):
     """Run @p cmd on @p ranks ranks, each rank under /usr/bin/time; (stdout, wall
     seconds, the largest rank's peak resident set in MB, measured alike for both
     programs by the kernel). Each rank appends its line to one file: through
@@ -70,7 +70,7 @@ def timed(ranks, cmd, cwd):
         if ranks > 1:
             cmd = dualcontact_runs.mpirun(ranks) + cmd
         start = time.time()
-        run = subprocess.run(cmd, cwd=cwd, env=ENV, check=True, capture_output=True, text=True)
+        run = subprocess.run(cmd, cwd=cwd, env=env, check=True, capture_output=True, text=True)
         wall = time.time() - start
         with open(peaks_file.name) as f:
             peaks = [int(kb) for kb in re.findall(r"peak-rss-kb (\d+)", f.read())]
@@ -79,7 +79,9 @@ def timed(ranks, cmd, cwd):
     return run.stdout, wall, max(peaks) / 1024.
 
 
-def run_step42(program, level, ranks):
+def run_step42(program, level, ranks, huge_pages=False):
+    """step-42 as Debian builds it, or with glibc's heap on transparent huge
+    pages, as the dualcontact command runs its solver (app/launcher.cc)."""
     work = tempfile.mkdtemp()
     with open(os.path.join(work, "run.prm"), "w") as f:
         f.write("set polynomial degree = 1\n"
@@ -87,7 +89,8 @@ def run_step42(program, level, ranks):
                 "set number of cycles = 1\nset refinement strategy = global\n"
                 "set obstacle = sphere\nset output directory = out\n")
     os.makedirs(os.path.join(work, "out"), exist_ok=True)
-    out, wall, rss = timed(ranks, [program, "run.prm"], work)
+    env = dict(ENV, GLIBC_TUNABLES="glibc.malloc.hugetlb=1") if huge_pages else ENV
+    out, wall, rss = timed(ranks, [program, "run.prm"], work, env)
     force = float(re.findall(r"Contact force = (\S+)", out)[-1])
     dofs = int(re.findall(r"Number of degrees of freedom: (\d+)", out)[-1])
     newton = len(re.findall(r"Newton iteration", out))
@@ -121,11 +124,14 @@ def main():
     results, walls = {}, {}
     for ranks in args.ranks:
         for level in args.levels:
+            programs = [("step-42", lambda: run_step42(program, level, ranks)),
+                        ("dualcontact", lambda: run_dualcontact(args.build, level, ranks))]
+            if level == args.levels[-1]:
+                programs.append(("step-42 huge pages", lambda: run_step42(program, level, ranks, True)))
             for repeat in range(args.repeats):
-                for name, run in (("step-42", lambda: run_step42(program, level, ranks)),
-                                  ("dualcontact", lambda: run_dualcontact(args.build, level, ranks))):
+                for name, run in programs:
                     r = run()
-                    print(f"{name:12s} ranks {ranks} level {level} run {repeat + 1}: {r['dofs']} dofs, "
+                    print(f"{name:18s} ranks {ranks} level {level} run {repeat + 1}: {r['dofs']} dofs, "
                           f"force {r['force']:.6g}, {r['wall']:.3g} s, {r['memory']:.0f} MB, "
                           f"{r['steps']} iterations", flush=True)
                     walls.setdefault((name, ranks, level), []).append(r["wall"])
@@ -199,6 +205,14 @@ def main():
               "(doc/theory.md section 9). What is left of dualcontact's time is mostly fixed "
               "cost: the mesh, the matrix and the AMG, built once from the translations as "
               "step-42's is (Body/Finite element/AMG modes; the seconds are in the lines above).",
+              "- Huge pages: the dualcontact command runs its solver with glibc's heap on "
+              "transparent huge pages (GLIBC_TUNABLES=glibc.malloc.hugetlb=1, app/launcher.cc; "
+              "doc/theory.md section 9). step-42 given the same setting, at L = "
+              f"{finest}: " + "; ".join(
+                  f"{r} rank(s) {results[('step-42 huge pages', r, finest)]['wall']:.3g} s against "
+                  f"{results[('step-42', r, finest)]['wall']:.3g} s, dualcontact "
+                  f"{results[('dualcontact', r, finest)]['wall'] / results[('step-42 huge pages', r, finest)]['wall']:.2f}"
+                  " times that" for r in args.ranks) + ".",
               "- Memory: the peak resident set of the largest rank, as /usr/bin/time reports it "
               "for either program (the kernel's maximum RSS).",
               "- The extrapolated limit is rough while the coarsest level is far from the "

@@ -14,6 +14,7 @@ namespace dualcontact
       {"command_line", "run", "text", "the command as typed"},
       {"scene_file", "run", "text", "the scene file's absolute path"},
       {"mpi_ranks", "run", "count", "MPI processes"},
+      {"glibc_tunables", "run", "text", "GLIBC_TUNABLES as the run had it (the dualcontact command adds glibc.malloc.hugetlb=1)"},
       {"engine", "run", "text", "half-space or fem"},
       {"body", "run", "text", "Body/Model"},
       {"algorithm", "run", "text", "primal (on the pressure) or dual (on the normal displacement)"},
@@ -105,6 +106,7 @@ namespace dualcontact
       {"contact_solve_seconds", "timings", "[s]", "the contact iteration, setup excluded"},
       {"wall_seconds", "timings", "[s]", "the whole run"},
       {"peak_memory_mb", "timings", "[MB]", "the largest resident memory of rank 0"},
+      {"huge_page_mb", "timings", "[MB]", "rank 0's memory on transparent huge pages at the end"},
     };
   } // namespace
 

@@ -2,20 +2,28 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <cstdlib>
 #include <fstream>
 
 namespace dualcontact
 {
   namespace
   {
-    double peak_memory_mb()
+    /** A "Key:   N kB" line of a /proc file, in MB (0 where there is none). */
+    double proc_megabytes(const char *file, const std::string &key)
     {
-      std::ifstream in("/proc/self/status");
+      std::ifstream in(file);
       std::string   line;
       while (std::getline(in, line))
-        if (line.rfind("VmHWM:", 0) == 0)
-          return std::stod(line.substr(6)) / 1024.;
+        if (line.rfind(key, 0) == 0)
+          return std::stod(line.substr(key.size())) / 1024.;
       return 0;
+    }
+
+    std::string glibc_tunables()
+    {
+      const char *value = std::getenv("GLIBC_TUNABLES");
+      return value != nullptr ? value : "";
     }
 
     /** What was run and what it cost: choices, counts, timings, memory. */
@@ -48,9 +56,11 @@ namespace dualcontact
         context.engine.add_to_summary(summary);
         const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - out.started).count();
-        summary.add("peak_memory_mb", peak_memory_mb());
+        summary.add("peak_memory_mb", proc_megabytes("/proc/self/status", "VmHWM:"));
+        summary.add("huge_page_mb", proc_megabytes("/proc/self/smaps_rollup", "AnonHugePages:"));
         summary.add("wall_seconds", wall);
         summary.add("contact_solve_seconds", out.contact_solve_seconds);
+        summary.add("glibc_tunables", glibc_tunables());
         summary.add("mpi_ranks", long(dealii::Utilities::MPI::n_mpi_processes(context.communicator)));
         if (!scene.output.print_timings)
           return {};
