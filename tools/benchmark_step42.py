@@ -112,6 +112,13 @@ def run_dualcontact(build, level, ranks):
             "scheme": s["scheme"]}
 
 
+def pair_ratios(walls, peer, ranks, level):
+    """dualcontact's time over @p peer's, run by run: the runs were taken in
+    turn, so each pair met the same machine."""
+    pairs = sorted(b / a for a, b in zip(walls[(peer, ranks, level)], walls[("dualcontact", ranks, level)]))
+    return f"run by run {pairs[0]:.2f} to {pairs[-1]:.2f}, median {pairs[len(pairs) // 2]:.2f}"
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("build", nargs="?", default=os.path.join(TOP, "build"))
@@ -190,10 +197,8 @@ def main():
     verdicts = []
     for r in args.ranks:
         ratio = results[("dualcontact", r, finest)]["wall"] / results[("step-42", r, finest)]["wall"]
-        # The runs taken in turn, pair by pair: each pair met the same machine.
-        pairs = sorted(b / a for a, b in zip(walls[("step-42", r, finest)], walls[("dualcontact", r, finest)]))
         verdicts.append(f"{'met' if ratio <= 1 / 3 else 'not met'} on {r} rank(s) ({ratio:.2f}; "
-                        f"run by run {pairs[0]:.2f} to {pairs[-1]:.2f}, median {pairs[len(pairs) // 2]:.2f})")
+                        f"{pair_ratios(walls, 'step-42', r, finest)})")
     lines += [f"- The target of issue 8 (3 times faster than step-42 at the same mesh, L = {finest}) is "
               f"{', '.join(verdicts)}. Both programs take the same "
               "kind of step: a Newton step of the active-set method, one elastic solve with "
@@ -212,7 +217,8 @@ def main():
                   f"{r} rank(s) {results[('step-42 huge pages', r, finest)]['wall']:.3g} s against "
                   f"{results[('step-42', r, finest)]['wall']:.3g} s, dualcontact "
                   f"{results[('dualcontact', r, finest)]['wall'] / results[('step-42 huge pages', r, finest)]['wall']:.2f}"
-                  " times that" for r in args.ranks) + ".",
+                  f" times that ({pair_ratios(walls, 'step-42 huge pages', r, finest)})"
+                  for r in args.ranks) + ".",
               "- Memory: the peak resident set of the largest rank, as /usr/bin/time reports it "
               "for either program (the kernel's maximum RSS).",
               "- The extrapolated limit is rough while the coarsest level is far from the "
