@@ -3,6 +3,7 @@
 
   scaling_study.py [BUILD_DIR]
   scaling_study.py [BUILD_DIR] --part fem-cost [--levels 2 3 4 5] [--two-ranks 6]
+  scaling_study.py [BUILD_DIR] --part counts [--levels 2 3 4 5] [--two-ranks 6]
 
 The half-space: the paper's ball (prm/ball_halfspace.prm) on M = 32 ... 1024,
 conjugate gradients, relative tolerance 1e-8; then M = 32 ... 2048 with
@@ -18,6 +19,9 @@ iterations over those of a cold solve, and its time over that solve's (the
 solves alone, and the whole, matrix and AMG on both sides); --part fem-cost
 makes that table alone (to doc/scaling_fem_cost.md), with the levels
 --two-ranks on two ranks after it (6 refinements: 1.2 million dofs).
+--part counts tabulates the FEM dual's iteration counts level by level at
+five depths (to doc/scaling_counts.md), with the mean count's growth per
+refinement.
 """
 import argparse
 import math
@@ -121,14 +125,62 @@ def fem_cost(build, levels, ranks, lines):
               "(section 8). Issue 8's target is a ratio of 3.", ""]
 
 
+def fem_counts(build, levels, two_rank_levels, depths, lines):
+    """The FEM dual's iteration counts against the mesh, each level at
+    several depths: one depth's count moves by a step with where the rim
+    falls between the nodes, so a trend shows only in the mean over depths.
+    The active-set step on every level, the preconditioned conjugate
+    gradients on the one-rank levels."""
+    lines += [f"| scheme | global refinements | ranks | dofs | contact nodes at depth {depths[0]} | "
+              + " | ".join(f"depth {d}" for d in depths) + " | mean | max | mean CG iterations |",
+              "|---|---|---|---|---|" + "---|" * len(depths) + "---|---|---|"]
+    means = {}
+    for scheme in ("active set", "preconditioned conjugate gradient"):
+        for level, ranks in [(lv, 1) for lv in levels] + [(lv, 2) for lv in two_rank_levels]:
+            if ranks > 1 and scheme != "active set":
+                continue
+            runs = [dualcontact_runs.run(build, "ball_block.prm",
+                                         {"Body/Finite element/Global refinements": level,
+                                          "Solver/Scheme": scheme, "Loading/Depth": depth,
+                                          "Solver/Tolerance": 1e-6, "Solver/Tolerance meaning": "relative"},
+                                         ranks=ranks) for depth in depths]
+            counts = [r["iterations"] for r in runs]
+            means.setdefault(scheme, []).append((level, sum(counts) / len(counts)))
+            lines.append(f"| {scheme} | {level} | {ranks} | {runs[0]['dofs']} | {runs[0]['contact_nodes']} | "
+                         + " | ".join(map(str, counts)) + f" | {sum(counts) / len(counts):.1f} | {max(counts)} | "
+                         f"{sum(r['linear_iterations'] for r in runs) / len(runs):.1f} |")
+            print(lines[-1], flush=True)
+    lines += [""]
+    for scheme, rows in means.items():
+        xs, ys = [r[0] for r in rows], [r[1] for r in rows]
+        mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+        slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+        lines.append(f"- {scheme}: the mean count grows by {slope:.2f} iterations per refinement "
+                     f"(least squares over global refinements {xs[0]}-{xs[-1]}).")
+    lines += ["", "The ball on a block (prm/ball_block.prm), Q1, the dual to 1e-6 relative, at each "
+              "depth. A refinement halves h and multiplies the dofs by about 7. The active-set step "
+              "starts from Hertz's set and ends when the set repeats (doc/theory.md section 9); "
+              "the preconditioned conjugate gradients are section 7's.", ""]
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("build", nargs="?", default=os.path.join(TOP, "build"))
-    parser.add_argument("--part", choices=["all", "fem-cost"], default="all")
+    parser.add_argument("--part", choices=["all", "fem-cost", "counts"], default="all")
     parser.add_argument("--levels", type=int, nargs="+", default=[2, 3, 4, 5])
     parser.add_argument("--two-ranks", type=int, nargs="*", default=[])
     args = parser.parse_args()
     build = args.build
+    if args.part == "counts":
+        lines = ["# The FEM dual's iteration counts against the mesh", "",
+                 f"Made by `tools/scaling_study.py --part counts --levels {' '.join(map(str, args.levels))}"
+                 f"{' --two-ranks ' + ' '.join(map(str, args.two_ranks)) if args.two_ranks else ''}` "
+                 f"on {platform.node()} ({os.cpu_count()} cores).", ""]
+        fem_counts(build, args.levels, args.two_ranks, (0.04, 0.045, 0.05, 0.055, 0.06), lines)
+        with open(os.path.join(TOP, "doc", "scaling_counts.md"), "w") as f:
+            f.write("\n".join(lines))
+        print("wrote doc/scaling_counts.md")
+        return
     if args.part == "fem-cost":
         lines = ["# The FEM contact solve in cold elastic solves", "",
                  f"Made by `tools/scaling_study.py --part fem-cost --levels "

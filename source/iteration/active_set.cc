@@ -26,8 +26,8 @@ namespace dualcontact
      * change is zero. A new set is solved to 1e-3 of its load only (it has
      * only to find the next set; inexact Newton), and moves a point only by
      * more than that error; the set that repeats, and every set after it,
-     * to the body's full accuracy. When a set comes back that was seen
-     * before, the sets cycle, and the solves go to full accuracy too. No
+     * to the body's full accuracy. So does every set after the first move
+     * of a point back to the side it left (see advance()). No
      * step size, no estimate; normal component only (frictionless),
      * symmetric forms.
      */
@@ -43,14 +43,14 @@ namespace dualcontact
 
       void start(const SurfaceField &) override
       {
-        at_bound.clear(), seen.clear();
+        at_bound.clear(), moved_before.clear();
         loose = true;
       }
 
       bool first_iterate(Formulation &form, SurfaceField &x, SurfaceField &r) override
       {
         at_bound = form.at_bound_when(first_contact_set(form.gap_values()));
-        seen.push_back(at_bound);
+        moved_before.assign(at_bound.size(), false);
         solve(form, x, loose_tolerance);
         r = residual;
         return true;
@@ -69,22 +69,31 @@ namespace dualcontact
         std::vector<bool>     next(at_bound);
         for (unsigned int i = 0; i < next.size(); ++i)
           next[i] = at_bound[i] ? !(residual(i, 0) > r_margin) : solved(i, 0) > bound[i] + x_margin;
-        // A set seen before, not the current one: the sets cycle. Loose
-        // solves may cause it (a rim point's sign within their error), so
-        // the solves go to full accuracy from here. Sets that still cycle
-        // then either differ at points with r and x - bound at round-off,
+        // A point that moves back to the side it left: the sets have
+        // reached the end game at the rim. There the step that binds a ring
+        // of penetrating points overshoots by a point or two, which the next
+        // step frees (the ball on a block at 147,027 dofs: at 3 of 5 depths),
+        // and the set after that is mostly the last one, so a loose solve of
+        // it would only be repeated (one step more, no fewer CG iterations);
+        // or the sets cycle, a rim point's side within a loose solve's
+        // error. The solves go to full accuracy from here. Sets that still
+        // cycle then differ at points with r and x - bound at round-off,
         // whose change the monitor reads as converged, or the method does
         // not converge on this problem, which the monitor's progress check
         // stops (it is a local Newton method).
-        if (next != at_bound && std::find(seen.begin(), seen.end(), next) != seen.end())
-          loose = false;
+        for (unsigned int i = 0; i < next.size(); ++i)
+          if (next[i] != at_bound[i])
+            {
+              if (moved_before[i])
+                loose = false;
+              moved_before[i] = true;
+            }
         // A new set is solved loosely: the step only has to find the next
         // one. The set that repeats is solved to the full accuracy, and
         // then once more, which costs nothing, so that the change the
         // driver measures is the solves' round-off.
         const bool moved = next != at_bound;
         at_bound         = next;
-        seen.push_back(at_bound);
         solve(form, x, moved && loose ? loose_tolerance : 0.);
       }
 
@@ -115,7 +124,7 @@ namespace dualcontact
       }
 
       std::vector<bool>              at_bound; ///< this step's set
-      std::vector<std::vector<bool>> seen;     ///< every set of the run so far
+      std::vector<bool>              moved_before; ///< the point has changed side in this run
       bool                           loose = true; ///< new sets solved loosely
       bool                           last_loose = false; ///< the last solve was a loose one
       SurfaceField                   solved, residual; ///< the last solve's x (not projected) and r

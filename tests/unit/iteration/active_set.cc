@@ -11,6 +11,14 @@
 // same pressure. It can fail: with the rule that moves a point on any sign
 // (no margin), the erring run on the sphere at M = 64 moved 16 points
 // against the exact answer and took 5 sets against 2.
+//
+// And once a point moves back to the side it left (the overshoot at the
+// rim, or a cycle), every solve after it is to full accuracy: a loose solve
+// of the set that follows would only be repeated. Checked on every run
+// above, and at least one of them must move a point back, or the check
+// would say nothing; it fails under the rule it replaced (full accuracy only
+// when a whole set came back), which solved the set after the overshoot
+// loosely.
 
 #include "../check.h"
 #include "../halfspace_problem.h"
@@ -38,6 +46,7 @@ namespace
                                 const double relative_tolerance) override
     {
       count_wrong_moves(held, gap);
+      note_moves_back(held, relative_tolerance);
       if (sets.empty() || sets.back() != held)
         sets.push_back(held);
       HalfSpaceOperator::solve_with_contact_set(held, gap, p, w, 0.);
@@ -58,9 +67,12 @@ namespace
     unsigned int                   loose_solves = 0;
     unsigned int                   wrong_moves  = 0; ///< after a loose solve, against its exact answer
     std::vector<std::vector<bool>> sets; ///< the sets held, in turn, a repeat once
+    bool                           moved_back = false; ///< a point has gone back to the side it left
+    unsigned int loose_after_move_back = 0; ///< loose solves asked for after that
 
   private:
     std::vector<bool> last_held;
+    std::vector<bool> moved; ///< the point has changed side before
     SurfaceField      exact_p, exact_w;
     bool              last_loose = false;
 
@@ -69,6 +81,22 @@ namespace
      * that solve's exact answer puts them off: freed though compressed, or
      * held though clear of the stamp.
      */
+    /** Whether @p held moves a point back, and loose solves asked for after one did. */
+    void note_moves_back(const std::vector<bool> &held, const double relative_tolerance)
+    {
+      if (moved.empty())
+        moved.assign(held.size(), false);
+      else
+        for (unsigned int k = 0; k < held.size(); ++k)
+          if (held[k] != last_held[k])
+            {
+              moved_back = moved_back || moved[k];
+              moved[k]   = true;
+            }
+      if (moved_back && relative_tolerance > 0)
+        ++loose_after_move_back;
+    }
+
     void count_wrong_moves(const std::vector<bool> &held, const Vector<double> &gap)
     {
       if (!last_loose)
@@ -87,6 +115,8 @@ namespace
     Vector<double>                 pressure;
     unsigned int                   loose_solves, wrong_moves;
     std::vector<std::vector<bool>> sets;
+    bool                           moved_back;
+    unsigned int                   loose_after_move_back;
   };
 
   /** The active set on the dual of @p stamp pressed 0.05 into an M x M grid, the solves erring by @p error_fraction. */
@@ -105,7 +135,8 @@ namespace
     form->initial_iterate(1., x);
     const auto r = run_iteration(*form, *scheme, monitor, 0., x,
                                  [](const IterationRecord &, const SurfaceState &) {});
-    return {r, form->state().pressure(), body.loose_solves, body.wrong_moves, body.sets};
+    return {r,          form->state().pressure(), body.loose_solves, body.wrong_moves, body.sets,
+            body.moved_back, body.loose_after_move_back};
   }
 } // namespace
 
@@ -113,6 +144,7 @@ int main()
 {
   const std::vector<StampParameters> stamps = {
     {"sphere", 1., ""}, {"flat punch", 0.3, ""}, {"expression", 1., "x^2 / 0.4 + y^2 / 4"}};
+  unsigned int runs_moving_back = 0;
   for (const StampParameters &parameters : stamps)
     for (const unsigned int m : {32u, 64u})
       {
@@ -125,12 +157,16 @@ int main()
                   << erring.sets.size() << " sets in " << erring.result.iterations << " ("
                   << erring.loose_solves << " loose, " << erring.wrong_moves
                   << " points moved against the exact answer), max difference " << diff.linfty_norm()
+                  << "; a point moved back: " << exact.moved_back << ", " << erring.moved_back
                   << std::endl;
         CHECK(exact.result.converged && erring.result.converged);
         CHECK(erring.loose_solves > 0);
         CHECK(exact.wrong_moves == 0 && erring.wrong_moves == 0);
         CHECK(erring.sets.size() <= exact.sets.size());
         CHECK(diff.linfty_norm() < 1e-8 * exact.pressure.linfty_norm());
+        CHECK(exact.loose_after_move_back == 0 && erring.loose_after_move_back == 0);
+        runs_moving_back += exact.moved_back + erring.moved_back;
       }
+  CHECK(runs_moving_back > 0);
   return test::finish();
 }
