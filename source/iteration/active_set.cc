@@ -71,7 +71,7 @@ namespace dualcontact
           next[i] = at_bound[i] ? !(residual(i, 0) > r_margin) : solved(i, 0) > bound[i] + x_margin;
         // A point that moves back to the side it left: the sets have
         // reached the end game at the rim. There the step that binds a ring
-        // of penetrating points overshoots by a point or two, which the next
+        // of penetrating points overshoots by a few points, which the next
         // step frees (the ball on a block at 147,027 dofs: at 3 of 5 depths),
         // and the set after that is mostly the last one, so a loose solve of
         // it would only be repeated (one step more, no fewer CG iterations);
