@@ -68,7 +68,7 @@ namespace
     unsigned int                   wrong_moves  = 0; ///< after a loose solve, against its exact answer
     std::vector<std::vector<bool>> sets; ///< the sets held, in turn, a repeat once
     bool                           moved_back = false; ///< a point has gone back to the side it left
-    unsigned int loose_after_move_back = 0; ///< loose solves asked for after that
+    unsigned int                   loose_after_move_back = 0; ///< loose solves asked for after that
 
   private:
     std::vector<bool> last_held;
@@ -76,11 +76,6 @@ namespace
     SurfaceField      exact_p, exact_w;
     bool              last_loose = false;
 
-    /**
-     * The points the step moved after the last (loose) solve to the side
-     * that solve's exact answer puts them off: freed though compressed, or
-     * held though clear of the stamp.
-     */
     /** Whether @p held moves a point back, and loose solves asked for after one did. */
     void note_moves_back(const std::vector<bool> &held, const double relative_tolerance)
     {
@@ -97,6 +92,11 @@ namespace
         ++loose_after_move_back;
     }
 
+    /**
+     * The points the step moved after the last (loose) solve to the side
+     * that solve's exact answer puts them off: freed though compressed, or
+     * held though clear of the stamp.
+     */
     void count_wrong_moves(const std::vector<bool> &held, const Vector<double> &gap)
     {
       if (!last_loose)
