@@ -160,7 +160,10 @@ def fem_counts(build, levels, two_rank_levels, depths, lines):
     lines += ["", "The ball on a block (prm/ball_block.prm), Q1, the dual to 1e-6 relative, at each "
               "depth. A refinement halves h and multiplies the dofs by about 7. The active-set step "
               "starts from Hertz's set and ends when the set repeats (doc/theory.md section 9); "
-              "the preconditioned conjugate gradients are section 7's.", ""]
+              "the preconditioned conjugate gradients are section 7's. Why the active-set step's mean "
+              "still rises (Hertz's set falls short of the rim by a fixed length, and a rim point's "
+              "release frees its neighbours only at the next step) and what was tried against it: "
+              "section 9.", ""]
 
 
 def main():
