@@ -37,7 +37,7 @@ def run(build, scene, settings, ranks=1, profile=False):
     with subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True) as child:
         for line in child.stdout:
             text = line.strip()
-            if text.startswith(("iteration ", "converged after", "NOT converged")) or " iteration, " in text:
+            if text.startswith(("iteration ", "converged after", "NOT converged", "nested start")) or " iteration, " in text:
                 print("    " + text, flush=True)
     if child.returncode != 0:
         raise subprocess.CalledProcessError(child.returncode, cmd)

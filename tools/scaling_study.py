@@ -127,13 +127,20 @@ def fem_cost(build, levels, ranks, lines):
 
 
 # The counts study's scenes: the ball on a block, and the cylinder on a block
-# in plane strain, whose first set (the half overlap) is too wide: the footer.
+# in plane strain, from the nested start (its default) and from Hertz's set,
+# which is too wide there: the footer. Each variant is a label and its settings.
+ACTIVE_SET = {"Solver/Scheme": "active set"}
 COUNT_SCENES = {
     "ball_block": dict(prm="ball_block.prm", depths=(0.04, 0.045, 0.05, 0.055, 0.06), settings={},
-                       schemes=("active set", "preconditioned conjugate gradient")),
+                       variants=(("active set", ACTIVE_SET),
+                                 ("preconditioned conjugate gradient",
+                                  {"Solver/Scheme": "preconditioned conjugate gradient"}))),
     "cylinder_plane_strain": dict(prm="cylinder_plane_strain.prm", depths=(0.008, 0.009, 0.01, 0.011, 0.012),
                                   settings={"Body/Finite element/Degree": 1, "Contact/Algorithm": "dual"},
-                                  schemes=("active set",)),  # section 7's preconditioner is 3D only
+                                  # section 7's preconditioner is 3D only
+                                  variants=(("active set, nested start", ACTIVE_SET),
+                                            ("active set, Hertz's set", dict(ACTIVE_SET,
+                                                                             **{"Solver/Nested start": "off"})))),
 }
 
 
@@ -142,22 +149,23 @@ def count_rows(build, scene, levels, two_rank_levels, lines, means):
     since one depth's count moves by a step with where the rim falls between
     the nodes, and a trend shows only in the mean over depths."""
     spec = COUNT_SCENES[scene]
-    for scheme in spec["schemes"]:
+    for label, variant in spec["variants"]:
         for level, ranks in [(lv, 1) for lv in levels] + [(lv, 2) for lv in two_rank_levels]:
-            if ranks > 1 and scheme != "active set":
+            if ranks > 1 and variant != ACTIVE_SET:
                 continue
             runs = [dualcontact_runs.run(build, spec["prm"],
-                                         dict(spec["settings"],
+                                         dict(spec["settings"], **variant,
                                               **{"Body/Finite element/Global refinements": level,
-                                                 "Solver/Scheme": scheme, "Loading/Depth": depth,
+                                                 "Loading/Depth": depth,
                                                  "Solver/Tolerance": 1e-6,
                                                  "Solver/Tolerance meaning": "relative"}),
                                          ranks=ranks) for depth in spec["depths"]]
             counts = [r["iterations"] for r in runs]
-            means.setdefault((scene, scheme), []).append((level, sum(counts) / len(counts)))
-            lines.append(f"| {scheme} | {level} | {ranks} | {runs[0]['dofs']} | {runs[0]['contact_nodes']} | "
+            means.setdefault((scene, label), []).append((level, sum(counts) / len(counts)))
+            lines.append(f"| {label} | {level} | {ranks} | {runs[0]['dofs']} | {runs[0]['contact_nodes']} | "
                          + " | ".join(map(str, counts)) + f" | {sum(counts) / len(counts):.1f} | {max(counts)} | "
-                         f"{sum(r['linear_iterations'] for r in runs) / len(runs):.1f} |")
+                         f"{sum(r['linear_iterations'] for r in runs) / len(runs):.1f} | "
+                         f"{sum(r['contact_solve_seconds'] for r in runs) / len(runs):.2f} |")
             print(lines[-1], flush=True)
 
 
@@ -165,8 +173,9 @@ def count_table_head(scene, lines):
     depths = COUNT_SCENES[scene]["depths"]
     lines += [f"## {COUNT_SCENES[scene]['prm']}", "",
               f"| scheme | global refinements | ranks | dofs | contact nodes at depth {depths[0]} | "
-              + " | ".join(f"depth {d}" for d in depths) + " | mean | max | mean CG iterations |",
-              "|---|---|---|---|---|" + "---|" * len(depths) + "---|---|---|"]
+              + " | ".join(f"depth {d}" for d in depths) + " | mean | max | mean CG iterations | "
+              "mean contact solve s |",
+              "|---|---|---|---|---|" + "---|" * len(depths) + "---|---|---|---|"]
 
 
 def fem_counts(build, levels, two_rank_levels, levels_2d, lines):
@@ -181,13 +190,13 @@ def fem_counts(build, levels, two_rank_levels, levels_2d, lines):
         count_table_head("cylinder_plane_strain", lines)
         count_rows(build, "cylinder_plane_strain", levels_2d, [], lines, means)
         lines += [""]
-    for (scene, scheme), rows in means.items():
+    for (scene, label), rows in means.items():
         xs, ys = [r[0] for r in rows], [r[1] for r in rows]
         if len(xs) < 2:
             continue  # no trend from one level
         mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
         slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
-        lines.append(f"- {COUNT_SCENES[scene]['prm']}, {scheme}: the mean count grows by {slope:.2f} "
+        lines.append(f"- {COUNT_SCENES[scene]['prm']}, {label}: the mean count grows by {slope:.2f} "
                      f"iterations per refinement (least squares over global refinements {xs[0]}-{xs[-1]}).")
     lines += ["", "The dual to 1e-6 relative, at each depth. prm/ball_block.prm: Q1; a refinement halves "
               "h and multiplies the dofs by about 7. The active-set step starts from Hertz's set and ends "
@@ -196,10 +205,14 @@ def fem_counts(build, levels, two_rank_levels, levels_2d, lines):
               "rim by a fixed length, and a rim point's release frees its neighbours only at the next "
               "step) and what was tried against it: section 9. prm/cylinder_plane_strain.prm: Q1 and the "
               "dual (the scene itself is Q2 and primal); a refinement multiplies the dofs by about 4. "
-              "In plane strain the first set, the half overlap's (half-width sqrt(R delta)), is about 1.5 "
+              "In plane strain Hertz's set, the half overlap's (half-width sqrt(R delta)), is about 1.5 "
               "times too wide (a cylinder's contact width does not follow from the approach alone), and "
-              "each step frees about half of the points still too many: the count grows by about one a "
-              "refinement (section 9).", ""]
+              "each step frees about half of the points still too many: from it the count grows by about "
+              "one a refinement. The nested start (Solver/Nested start, on by default in plane strain) "
+              "solves the scene on each coarser mesh first, down to the coarse one, and starts each level "
+              "from the contact area of the level below; the iterations counted are the fine level's, the "
+              "contact solve's time includes the coarser levels' (their meshes, matrices and solves). "
+              "Section 9.", ""]
 
 
 def main():

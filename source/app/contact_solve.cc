@@ -26,7 +26,7 @@ namespace dualcontact
     , progress(screen, scene.output.progress_interval)
   {
     outcome.depth = scene.loading.depth;
-    if (root)
+    if (root && !dir.empty())
       history = std::make_unique<HistoryWriter>(dir + "/history.csv", resume ? resume->iteration : 0);
     form->initial_iterate(scene.solver.initial_pressure, x);
     if (resume)
@@ -52,6 +52,9 @@ namespace dualcontact
       dealii::TimerOutput::Scope scope(timer, "contact solve");
       try
         {
+          if (first_contact && !resumed)
+            if (auto guess = first_contact(constraint.gap, engine.body().point_areas(), outcome))
+              form->expect_contact(std::move(*guess));
           outcome.step = scheme->uses_step() ? scene.solver.step_size : 0.;
           // The step-size estimate solves too: inside, so a failed solve is reported.
           if (resumed)
@@ -304,7 +307,8 @@ namespace dualcontact
     progress.update(rec);
     // The centre pressure as summary.json reports it: the pressure field's value.
     const double centre = engine.at_centre(engine.body().pointwise_pressure(state.pressure()));
-    history->write(rec, outcome.load_steps, outcome.depth, 0. - centre);
+    if (history)
+      history->write(rec, outcome.load_steps, outcome.depth, 0. - centre);
     if (profile)
       {
         try

@@ -1,5 +1,6 @@
 #include <dualcontact/app/checkpoint.h>
 #include <dualcontact/app/contact_solve.h>
+#include <dualcontact/app/nested_start.h>
 #include <dualcontact/app/run_scene.h>
 #include <dualcontact/app/screen_log.h>
 #include <dualcontact/base/version.h>
@@ -231,6 +232,9 @@ namespace dualcontact
       out << "  resuming from " << checkpoint_file_name() << " at iteration " << checkpoint->iteration
           << ", depth " << format_number(checkpoint->depth) << std::endl;
     ContactSolve solve(scene, *engine, *stamp, dir, root, std::cout, checkpoint);
+    const NestedStartContext nested{cl.scene_file, *stamp, comm, locate, std::cout, root};
+    if (nested_start_applies(scene) && !checkpoint)
+      solve.guess_first_contact(nested_start(nested, scene));
     solve.run(timer);
     // A converged run needs no checkpoint; one left would resume a finished run.
     if (root && solve.outcome.result.converged)

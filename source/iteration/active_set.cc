@@ -21,7 +21,9 @@ namespace dualcontact
      *    the primal).
      * After an exact solve the usual rule, bind where -r + c (x - bound) > 0,
      * is this rule for any c > 0: no constant to choose. The first set is
-     * Hertz's estimate (first_contact_set), the iteration ends when the set
+     * the form's expected contact if it has one (the answer on a coarser
+     * mesh, app/nested_start.h), else Hertz's estimate
+     * (first_contact_set); the iteration ends when the set
      * repeats: the next solve is the last one again and the
      * change is zero. A new set is solved to 1e-3 of its load only (it has
      * only to find the next set; inexact Newton), and moves a point only by
@@ -49,7 +51,8 @@ namespace dualcontact
 
       bool first_iterate(Formulation &form, SurfaceField &x, SurfaceField &r) override
       {
-        at_bound = form.at_bound_when(first_contact_set(form.gap_values()));
+        const auto guess = form.take_expected_contact();
+        at_bound         = form.at_bound_when(guess ? *guess : first_contact_set(form.gap_values()));
         moved_before.assign(at_bound.size(), false);
         solve(form, x, loose_tolerance);
         r = residual;

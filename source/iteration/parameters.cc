@@ -49,6 +49,18 @@ namespace dualcontact
                         schemes.documentation() +
                         ". 'fraction of stable limit' refers to the chosen "
                         "scheme's limit.");
+    prm.declare_entry("Nested start", "auto", nested_start_choices.pattern(),
+                      "The active-set scheme on a finite body at a prescribed depth: "
+                      "on: start from the contact area the same scene has on the "
+                      "mesh with one global refinement fewer, solved first and "
+                      "itself started so, down to the coarse mesh (full-multigrid "
+                      "style; each level costs a fraction of the next); off: from "
+                      "Hertz's estimate, where the stamp overlaps the body by half "
+                      "its deepest overlap; auto: on in plane strain, where no "
+                      "local rule gives the contact width (it depends on the body's "
+                      "size), off in 3D, where Hertz's is as good and the count is "
+                      "the rim's (doc/theory.md section 9). No effect with other "
+                      "schemes, on the half-space or under force control.");
     prm.declare_entry("Divergence factor", "1e6", Double(0),
                       "[-] Growth check: the run is declared divergent when the "
                       "change max |p^{N+1} - p^N| exceeds this factor (>= 1) "
@@ -82,6 +94,7 @@ namespace dualcontact
     monitor.divergence_factor  = prm.get_double("Divergence factor");
     monitor.oscillation_window = prm.get_integer("Oscillation window");
     scheme                     = prm.get("Scheme");
+    nested_start               = nested_start_choices.parse(prm.get("Nested start"));
     prm.leave_subsection();
 
     require(step_size > 0, locate, "Solver/Step size", "must be > 0");

@@ -39,6 +39,8 @@ namespace dualcontact
       {"converged", "solver", "bool", "whether the stopping rule was met"},
       {"stop_reason", "solver", "text", "the stopping rule that ended the run, or what stopped it"},
       {"iterations", "solver", "count", "iterations, over all load and rolling steps"},
+      {"nested_start_iterations", "solver", "text", "the nested start's coarser solves, coarsest first: their iterations (not in iterations)"},
+      {"nested_start_contact_nodes", "solver", "text", "the nested start's coarser solves, coarsest first: their contact nodes"},
       {"load_steps", "solver", "count", "load steps (force control: depth updates)"},
       {"step_size", "solver", "[S/L] or [L/S]", "the step rho used: [S/L] primal, [L/S] dual"},
       {"operator_applications", "solver", "count", "applications of the body's Green's operator (FEM: elastic solves through the surface operator)"},

@@ -47,6 +47,17 @@ namespace dualcontact
         summary.add("stop_reason", out.result.stop_reason);
         summary.add("iterations", long(out.iterations));
         summary.add("load_steps", long(out.load_steps));
+        if (!out.nested_levels.empty())
+          {
+            std::string iterations, nodes;
+            for (const auto &[n, its] : out.nested_levels)
+              {
+                iterations += (iterations.empty() ? "" : ", ") + std::to_string(its);
+                nodes += (nodes.empty() ? "" : ", ") + std::to_string(n);
+              }
+            summary.add("nested_start_iterations", iterations);
+            summary.add("nested_start_contact_nodes", nodes);
+          }
         summary.add("depth", out.depth);
         summary.add("step_size", out.step);
         summary.add("contact_points", long(body.n_points()));

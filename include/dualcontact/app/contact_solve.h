@@ -18,6 +18,7 @@
 #include <dualcontact/output/history.h>
 #include <dualcontact/postprocess/postprocessor.h>
 
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -30,11 +31,23 @@ namespace dualcontact
      * With @p resume, go on from that checkpoint instead of the start: its
      * iterate, its place on the load path and its step; history.csv keeps
      * its rows before the checkpoint. InputError if it does not fit this
-     * scene's surface.
+     * scene's surface. An empty @p directory writes no files (history,
+     * checkpoints): a nested start's coarser solve.
      */
     ContactSolve(const SceneParameters &scene, ContactEngine &engine, const Stamp &stamp,
                  const std::string &directory, bool root, std::ostream &screen,
                  const std::optional<Checkpoint> &resume = {});
+
+    /**
+     * @brief Where the first solve gets its expected contact set (the
+     * nested start), given the points' gaps and areas: called once, inside
+     * run(), so that its time is the contact solve's; it may record in the
+     * outcome, and return nothing to leave the scheme its own start. Not
+     * called when resuming.
+     */
+    using ContactGuess = std::function<std::optional<std::vector<bool>>(
+      const Vector<double> &gap, const Vector<double> &areas, RunOutcome &)>;
+    void guess_first_contact(ContactGuess source) { first_contact = std::move(source); }
 
     /** @brief Solve, catching a failed linear solve into the outcome. */
     void run(dealii::TimerOutput &timer);
@@ -58,6 +71,7 @@ namespace dualcontact
     std::unique_ptr<Scheme>            scheme;
     std::unique_ptr<HistoryWriter>     history;
     ProgressReport                     progress;
+    ContactGuess                       first_contact;
     SurfaceField                       x;
     unsigned int                       next_iteration = 0;
     std::optional<RollingKinematics>   rolling;

@@ -18,6 +18,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 
 namespace dualcontact
 {
@@ -85,6 +86,20 @@ namespace dualcontact
     virtual std::vector<bool> at_bound_when(const std::vector<bool> &in_contact) const = 0;
 
     /**
+     * @brief A guess of the points in contact (a coarser mesh's answer,
+     * app/nested_start.h) for a scheme that starts from a contact set; the
+     * next run of the iteration takes it (take_expected_contact), later
+     * ones start as they would without it.
+     */
+    void expect_contact(std::vector<bool> in_contact) { expected_contact = std::move(in_contact); }
+    std::optional<std::vector<bool>> take_expected_contact()
+    {
+      auto guess = std::move(expected_contact);
+      expected_contact.reset();
+      return guess;
+    }
+
+    /**
      * @brief The tangential displacement a sticking point must have
      * (components 1, 2 in the contact frame; zero at first): the stamp's
      * rigid tangential motion added to where the point was at the last load
@@ -117,6 +132,7 @@ namespace dualcontact
     SurfaceField      tangential_target;
     TargetRule        target_rule;
     SurfaceState      current;
+    std::optional<std::vector<bool>> expected_contact;
 
     /** @brief What the normal component of x may not exceed. */
     virtual const Vector<double> &normal_bound() const = 0;

@@ -35,6 +35,16 @@ namespace dualcontact
      {"global change", StoppingRule::global_change},
      {"global norm change", StoppingRule::global_norm_change}}};
 
+  /** @brief Whether the active-set scheme on a finite body starts from the coarser meshes' answer. */
+  enum class NestedStart
+  {
+    automatic, ///< in plane strain, where Hertz's first set is no estimate
+    on,
+    off
+  };
+  inline const Choices<NestedStart> nested_start_choices{
+    {{"auto", NestedStart::automatic}, {"on", NestedStart::on}, {"off", NestedStart::off}}};
+
   /** @brief How the monitor compares its measure with eps. */
   struct MonitorSettings
   {
@@ -56,6 +66,7 @@ namespace dualcontact
     double          initial_pressure; ///< magnitude of the uniform p^0 [S]
     std::string     scheme; ///< a registered scheme name
     MonitorSettings monitor;
+    NestedStart     nested_start; ///< whether the active set starts from coarser meshes (app/nested_start.h)
 
     static void declare(dealii::ParameterHandler &prm);
     void        parse(dealii::ParameterHandler &prm, const EntryLocator &locate);

@@ -34,6 +34,8 @@ namespace dualcontact
     unsigned int    rolling_steps = 0; ///< rolling steps (cells) marched, over all creepages
     unsigned int    creepage_updates = 0; ///< free rolling: steady states solved for
     double          longitudinal_creepage = 0; ///< xi used (found, for free rolling)
+    /** The nested start's coarser solves, coarsest first: (contact nodes, iterations). */
+    std::vector<std::pair<unsigned long, unsigned int>> nested_levels;
     /** Found during the solve (a file that could not be written), as {code, message}. */
     std::vector<std::pair<std::string, std::string>> warnings;
     /** Field files written at iterations (Output/Field iterations): (iteration, file). */

@@ -28,9 +28,13 @@ namespace dualcontact
         const auto &fe   = scene.body.fe;
         const auto  keep = constraint_for(scene.loading.depth).within(fe.contact_zone_gap);
         if (keep.empty())
-          throw entry_error(context.locate, "Body/Finite element/Contact zone gap",
-                            "the stamp cannot touch the contact surface: no point of S_c is within " +
-                              std::to_string(fe.contact_zone_gap) + " of it");
+          {
+            std::ostringstream why;
+            why << "the stamp cannot touch the contact surface: no point of S_c is within "
+                << fe.contact_zone_gap << " of it at depth " << scene.loading.depth
+                << " (Loading/Depth); a deeper stamp or a larger gap reaches it";
+            throw entry_error(context.locate, "Body/Finite element/Contact zone gap", why.str());
+          }
         fem->restrict_contact_points(keep);
         // Refuse a contact zone rolling cannot difference now, not after the normal solve.
         if (scene.loading.rolling.rolls())
