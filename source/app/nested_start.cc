@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 namespace dualcontact
 {
@@ -55,12 +56,15 @@ namespace dualcontact
       coarse.output.field_iterations.clear();
       return coarse;
     }
-  } // namespace
 
-  ContactSolve::ContactGuess nested_start(const NestedStartContext &context, const SceneParameters &scene)
-  {
-    return [&context, coarse = coarser(scene)](const Vector<double> &gap, const Vector<double> &areas,
-                                               RunOutcome &fine) -> std::optional<std::vector<bool>> {
+    /**
+     * The contact area of the scene @p coarse, solved (from its own coarser
+     * levels where they apply), its solves recorded in @p fine; nothing when
+     * it has none to hand over.
+     */
+    std::optional<double> coarse_contact_area(const NestedStartContext &context, const SceneParameters &coarse,
+                                              RunOutcome &fine)
+    {
       // Its own timer: the fine run's are running (the contact solve's, which this time belongs to).
       dealii::TimerOutput            timer(context.screen, dealii::TimerOutput::never,
                                            dealii::TimerOutput::wall_times);
@@ -102,7 +106,18 @@ namespace dualcontact
                        << std::endl;
       if (!converged)
         return {};
-      return first_set_of_area(gap, areas, area);
+      return area;
+    }
+  } // namespace
+
+  ContactSolve::ContactGuess nested_start(const NestedStartContext &context, const SceneParameters &scene)
+  {
+    return [&context, coarse = coarser(scene)](const Vector<double> &gap, const Vector<double> &areas,
+                                               RunOutcome &fine) -> std::optional<std::vector<bool>> {
+      if (const auto area = coarse_contact_area(context, coarse, fine))
+        return first_set_of_area(gap, areas, *area);
+      return {};
     };
   }
 } // namespace dualcontact
+
