@@ -1,4 +1,5 @@
 #include <dualcontact/app/nested_start.h>
+#include <dualcontact/iteration/scheme.h>
 
 #include <deal.II/base/timer.h>
 
@@ -14,8 +15,9 @@ namespace dualcontact
     const NestedStart choice = scene.solver.nested_start;
     const bool        wanted = choice == NestedStart::on ||
                         (choice == NestedStart::automatic && scene.body.fe.dimension == 2);
-    return wanted && scene.body.engine == Engine::finite_element && scene.solver.scheme == "active set" &&
-           scene.loading.mode == LoadingMode::depth && scene.body.fe.global_refinements > 0;
+    return wanted && scene.body.engine == Engine::finite_element && scene.loading.mode == LoadingMode::depth &&
+           scene.body.fe.global_refinements > 0 &&
+           scheme_registry().create(scene.solver.scheme)->starts_from_contact_set();
   }
 
   std::vector<bool> first_set_of_area(const Vector<double> &gap, const Vector<double> &areas, const double area)

@@ -42,6 +42,7 @@ namespace dualcontact
       bool   handles_friction() const override { return false; }
       bool   residual_is_solved() const override { return true; }
       bool   iterate_may_end() const override { return !last_loose; }
+      bool   starts_from_contact_set() const override { return true; }
 
       void start(const SurfaceField &) override
       {

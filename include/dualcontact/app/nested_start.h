@@ -36,8 +36,9 @@ namespace dualcontact
 
   /**
    * @brief Whether the scene's solve starts from its coarser levels:
-   * Solver/Nested start (auto: plane strain), for the active set on a
-   * finite body with global refinements, at a prescribed depth.
+   * Solver/Nested start (auto: plane strain), for a scheme that starts
+   * from a contact set (Scheme::starts_from_contact_set: the active set)
+   * on a finite body with global refinements, at a prescribed depth.
    */
   bool nested_start_applies(const SceneParameters &scene);
 
@@ -46,8 +47,9 @@ namespace dualcontact
    * the scene one global refinement coarser (nested in turn while that has
    * global refinements), records the coarser solves in the outcome, and
    * returns first_set_of_area() of the coarse contact area; nothing when
-   * the coarser solve did not converge (the fine solve then starts on its
-   * own, as it would without the nested start).
+   * the coarser solve did not converge or its mesh does not fit the scene
+   * (the fine solve then starts on its own, as it would without the nested
+   * start).
    */
   ContactSolve::ContactGuess nested_start(const NestedStartContext &context, const SceneParameters &scene);
 

@@ -90,6 +90,13 @@ namespace dualcontact
      * on it, since a loose solve from a good start may barely move.
      */
     virtual bool iterate_may_end() const { return true; }
+
+    /**
+     * @brief True when the first iterate starts from a contact set, so that
+     * a guess of it (Formulation::expect_contact, the nested start of
+     * app/nested_start.h) is used.
+     */
+    virtual bool starts_from_contact_set() const { return false; }
   };
 
   /**

@@ -51,7 +51,8 @@ int main()
   CHECK(taken(first_set_of_area(gap, areas, 0.9)) == (std::vector<double>{-0.25, 0., 0.25}));
   // 1.1: the pair at +-0.5 too (0.75 + 0.25 <= 1.1), both of them.
   CHECK(taken(first_set_of_area(gap, areas, 1.1)) == (std::vector<double>{-0.5, -0.25, 0., 0.25, 0.5}));
-  // Every overlapping point (|x| < 1; x = +-1 has gap 0 and counts as touching), none beyond.
+  // Every overlapping point and the two touching ones: x = -1 has gap 0, x = 1
+  // a round-off above it, taken with it as the same gap; none beyond.
   const auto all = taken(first_set_of_area(gap, areas, 100.));
   CHECK(all.size() == 9 && all.front() == -1. && all.back() == 1.);
   // Less than half the deepest point: nothing.
