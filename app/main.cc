@@ -6,6 +6,7 @@
 
 #include <dualcontact/parameters/command_line.h>
 #include <dualcontact/base/input_error.h>
+#include <dualcontact/app/failure_record.h>
 #include <dualcontact/app/run_scene.h>
 #include <dualcontact/base/version.h>
 #include <dualcontact/engine/fem/mesh.h>
@@ -16,6 +17,7 @@
 
 #include <iomanip>
 #include <iostream>
+#include <new>
 
 namespace
 {
@@ -43,6 +45,34 @@ namespace
     if (root)
       std::cout << "dualcontact: " << cl.scene_file << ": the scene is valid\n";
   }
+
+  /** Bad input: every rank got the same, rank 0 says so and records it. */
+  int refuse(const std::string &message, const dualcontact::CommandLine &cl,
+             dealii::ParameterHandler &prm, const bool root)
+  {
+    using namespace dualcontact;
+    if (root)
+      {
+        std::cerr << "dualcontact: error: " << message << std::endl;
+        write_failure_record(directory_of_failed_run(cl, prm), cl, ExitCode::bad_input, message);
+      }
+    return ExitCode::bad_input;
+  }
+
+  /** Any rank may run out of memory: it speaks for itself and stops the others. */
+  int out_of_memory(const dualcontact::CommandLine &cl, dealii::ParameterHandler &prm, MPI_Comm comm)
+  {
+    using namespace dualcontact;
+    const std::string message = "out of memory on rank " +
+                                std::to_string(dealii::Utilities::MPI::this_mpi_process(comm)) +
+                                ": the run needed more than the machine (or ulimit -v) gives; "
+                                "use a coarser grid or mesh";
+    std::cerr << "dualcontact: error: " << message << std::endl;
+    write_failure_record(directory_of_failed_run(cl, prm), cl, ExitCode::out_of_memory, message);
+    if (dealii::Utilities::MPI::n_mpi_processes(comm) > 1)
+      MPI_Abort(comm, ExitCode::out_of_memory);
+    return ExitCode::out_of_memory;
+  }
 } // namespace
 
 int main(int argc, char **argv)
@@ -55,9 +85,11 @@ int main(int argc, char **argv)
 
   // Every rank reads the same input and so fails in the same way: each one
   // returns the same status, and only rank 0 speaks.
+  CommandLine      cl;
+  ParameterHandler prm;
   try
     {
-      const CommandLine cl = parse_command_line(argc, argv);
+      cl = parse_command_line(argc, argv);
       if (cl.help)
         {
           if (root)
@@ -76,8 +108,7 @@ int main(int argc, char **argv)
             print_summary_schema(std::cout);
           return ExitCode::converged;
         }
-      ParameterHandler prm;
-      SceneParameters  scene;
+      SceneParameters scene;
       if (!cl.print_parameters.empty() && cl.scene_file.empty())
         {
           SceneParameters::declare(prm);
@@ -105,9 +136,11 @@ int main(int argc, char **argv)
     }
   catch (const InputError &e)
     {
-      if (root)
-        std::cerr << "dualcontact: error: " << e.what() << std::endl;
-      return ExitCode::bad_input;
+      return refuse(e.what(), cl, prm, root);
+    }
+  catch (const std::bad_alloc &)
+    {
+      return out_of_memory(cl, prm, comm);
     }
   catch (const std::exception &e)
     {

@@ -159,4 +159,5 @@ set_tests_properties(tools/accuracy_target_elliptic tools/accuracy_target_plane_
 set_tests_properties(tools/accuracy_target_plane_strain scene/rolling_block cli/tet_ranks_2
                      cli/fem_cattaneo_two_ranks cli/tet_ranks_1 scene/cattaneo_strip
                      cli/fem_ranks_2_gmsh_plate scene/tet_block tools/cattaneo_poisson_check
+                     cli/fuzz_scenes
                      PROPERTIES COST 1000)

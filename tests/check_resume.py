@@ -119,6 +119,12 @@ if not b["converged"]:
     bad.append("the resumed run did not converge")
 if os.path.exists(os.path.join(args.out, "checkpoint.txt")):
     bad.append("the converged resumed run left its checkpoint")
+# The step in progress at the checkpoint is done again and counted once.
+if a.get("loading") != "force" and a.get("load_steps") != b.get("load_steps"):
+    bad.append(f"load_steps: {a.get('load_steps')} uninterrupted, {b.get('load_steps')} resumed")
+last_load_step = int(open(history).readlines()[-1].split(",")[1])
+if last_load_step != b.get("load_steps"):
+    bad.append(f"history.csv's last load_step is {last_load_step}, summary.json's load_steps {b.get('load_steps')}")
 numbers = [int(line.split(",")[0]) for line in open(history).readlines()[1:]]
 if numbers != list(range(numbers[0], numbers[0] + len(numbers))):
     bad.append("history.csv's iterations are not one unbroken count")

@@ -71,8 +71,10 @@ namespace dualcontact
             }
           else
             {
-              // Resumed past the normal stage: it converged before the checkpoint.
-              outcome.load_steps       = resumed->load_steps;
+              // Resumed past the normal stage: it converged before the
+              // checkpoint. The step in progress then is done again, and
+              // counts once: the count before it.
+              outcome.load_steps       = resumed->load_steps - 1;
               outcome.result.converged = true;
             }
           if (scene.loading.has_tangential_shift() && outcome.result.converged)
@@ -151,7 +153,8 @@ namespace dualcontact
     const auto  control = find_depth_for_force(
       loading.force, loading.force_tolerance, loading.max_load_steps,
       resumed ? resumed->depth : loading.depth,
-      [this](const double d, const unsigned int step) { return solve_at_depth(d, step); });
+      [this](const double d, const unsigned int step) { return solve_at_depth(d, step); },
+      resumed ? resumed->load_steps : 1);
     outcome.result = control.last;
     if (outcome.result.converged && !control.converged)
       {
@@ -172,6 +175,7 @@ namespace dualcontact
     for (unsigned int s = first_step; s <= steps && outcome.result.converged; ++s)
       {
         stage_step = s;
+        progress.set_outer_step("tangential step", s, steps);
         if (auto stored = resumed_target(SolveStage::tangential, s))
           {
             form->set_tangential_target(*stored);

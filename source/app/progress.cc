@@ -27,10 +27,19 @@ namespace dualcontact
     line << std::setprecision(3) << "  iteration " << record.iteration << ": change "
          << record.rule_measure << " (stops below " << record.threshold << "), "
          << record.points_in_contact << " points in contact, " << now << " s";
-    // The measure falls geometrically in a converging run: extrapolate the
-    // rate since the last line to the threshold.
+    // In an outer loop of known length the steps still to come take the
+    // most; otherwise the measure falls geometrically in a converging run:
+    // extrapolate the rate since the last line to the threshold.
     const double decades = std::log10(last.rule_measure / record.rule_measure);
-    if (last.rule_measure > 0 && decades > 0 && record.threshold > 0 && now > last_seconds)
+    if (outer_steps > 1)
+      {
+        line << ", " << outer_name << " " << outer_step << " of " << outer_steps;
+        if (outer_step > outer_first)
+          line << ", about "
+               << (now - outer_started) / (outer_step - outer_first) * (outer_steps - outer_step + 1)
+               << " s left";
+      }
+    else if (last.rule_measure > 0 && decades > 0 && record.threshold > 0 && now > last_seconds)
       {
         const double to_go = std::log10(record.rule_measure / record.threshold);
         line << ", about " << std::max(0., to_go / decades * (now - last_seconds)) << " s left";
@@ -39,6 +48,16 @@ namespace dualcontact
     last         = record;
     last_seconds = now;
     last_line    = Clock::now();
+  }
+
+  void ProgressReport::set_outer_step(const std::string &name, const unsigned int step,
+                                      const unsigned int steps)
+  {
+    if (name != outer_name || step < outer_step)
+      outer_started = seconds_since(start), outer_first = step;
+    outer_name  = name;
+    outer_step  = step;
+    outer_steps = steps;
   }
 
   void ProgressReport::note(const std::string &text)

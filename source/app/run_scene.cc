@@ -44,6 +44,7 @@ namespace dualcontact
                                          locate("Output/Directory") + ": entry 'Output/Directory'" :
                                          cl.scene_file;
             prepare_output_directory(dir, origin);
+            lock_output_directory(dir);
             // A resumed run goes on with the files it wrote.
             const bool fresh = cl.resume_directory.empty();
             if (const unsigned n = fresh ? remove_earlier_results(dir) : 0)

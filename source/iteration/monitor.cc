@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 namespace dualcontact
 {
@@ -151,6 +153,21 @@ namespace dualcontact
     const auto rule    = settings.stopping_rule;
     if (const auto reason = divergence(n, rec))
       {
+        // A change that stalls at the round-off of the pressure is no
+        // divergence: an absolute tolerance below what doubles resolve at
+        // this pressure's scale cannot be met (a depth or a modulus far from 1).
+        const double scale = state.traction.values().linfty_norm();
+        if (!settings.relative_tolerance && std::isfinite(rec.max_change) &&
+            rec.max_change <= 1e-10 * scale && settings.tolerance < 1e-10 * scale)
+          {
+            std::ostringstream why;
+            why << std::setprecision(3) << "the change stalled at " << rec.max_change
+                << ", the round-off of pressures up to " << scale << ", above the absolute "
+                << "Solver/Tolerance " << settings.tolerance
+                << " (use Solver/Tolerance meaning = relative)";
+            result.stop_reason = why.str();
+            return result;
+          }
         result.diverged    = true;
         result.stop_reason = "diverged: " + *reason;
         return result;

@@ -98,6 +98,13 @@ namespace dualcontact
     prm.leave_subsection();
 
     require(step_size > 0, locate, "Solver/Step size", "must be > 0");
+    // The stopping rule measures the change of one step, which is the step
+    // times the residual: a tiny step stops on the initial guess.
+    require(step_meaning != StepMeaning::fraction_of_stable_limit || step_size >= 1e-3, locate,
+            "Solver/Step size",
+            "must be at least 0.001 (of the stable limit): a smaller step changes the iterate "
+            "by less than the tolerance before it has moved, so the run would stop on its "
+            "initial guess");
     require(monitor.tolerance > 0, locate, "Solver/Tolerance", "must be > 0");
     require(monitor.divergence_factor == 0 || monitor.divergence_factor >= 1, locate,
             "Solver/Divergence factor", "must be >= 1, or 0 to turn the check off");

@@ -7,7 +7,8 @@ namespace dualcontact
   ForceControlResult
   find_depth_for_force(const double target, const double tolerance,
                        const unsigned int max_steps, const double initial_depth,
-                       const std::function<DepthSolve(double, unsigned int)> &solve)
+                       const std::function<DepthSolve(double, unsigned int)> &solve,
+                       const unsigned int first_step)
   {
     ForceControlResult result;
     const double       s_target = std::pow(target, 2. / 3.);
@@ -18,7 +19,7 @@ namespace dualcontact
     double depth = initial_depth > 0 ? initial_depth : 1e-3;
     int    side  = 0; // Illinois: which end was kept last time
 
-    for (unsigned int step = 1; step <= max_steps; ++step)
+    for (unsigned int step = first_step; step <= max_steps; ++step)
       {
         const DepthSolve outcome = solve(depth, step);
         result.load_steps        = step;

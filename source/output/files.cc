@@ -3,6 +3,7 @@
 
 #include <deal.II/base/data_out_base.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -10,6 +11,9 @@
 #include <sstream>
 #include <csignal>
 #include <cstring>
+#include <cerrno>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 namespace dualcontact
@@ -86,6 +90,44 @@ namespace dualcontact
                        (error ? " (" + error.message() + ")" : std::string()));
     out.close();
     std::filesystem::remove(probe, error);
+  }
+
+  void lock_output_directory(const std::string &directory)
+  {
+    // flock: the kernel lets go when the process ends, however it ends, so a
+    // killed run leaves no lock that must be removed by hand. The descriptor
+    // stays open for the life of the process.
+    // Held already by this process (a failure record after the run began).
+    static std::vector<std::filesystem::path> held;
+    std::error_code                           ignored;
+    const auto canonical = std::filesystem::weakly_canonical(directory, ignored);
+    if (std::find(held.begin(), held.end(), canonical) != held.end())
+      return;
+    const std::string path = directory + "/" + lock_file_name();
+    const int         fd   = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0)
+      throw InputError("output directory '" + directory + "': cannot create " + lock_file_name() +
+                       " (" + std::strerror(errno) + ")");
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0)
+      {
+        char       holder[32] = "";
+        const auto n          = ::pread(fd, holder, sizeof(holder) - 1, 0);
+        holder[n > 0 ? n : 0] = '\0';
+        ::close(fd);
+        throw InputError("output directory '" + directory +
+                         "' is in use by another dualcontact run (process id " +
+                         std::string(n > 0 ? holder : "unknown") +
+                         "); wait for it to end, or give another --output");
+      }
+    held.push_back(canonical);
+    const std::string pid = std::to_string(::getpid());
+    if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.c_str(), pid.size(), 0) < 0)
+      { /* the lock holds without the process id in it */ }
+  }
+
+  const char *lock_file_name()
+  {
+    return ".dualcontact.lock";
   }
 
   unsigned int remove_earlier_results(const std::string &directory)

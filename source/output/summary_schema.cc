@@ -37,6 +37,8 @@ namespace dualcontact
       {"contact_points", "mesh", "count", "surface points the iteration works on (grid cells or S_c nodes)"},
 
       {"converged", "solver", "bool", "whether the stopping rule was met"},
+      {"exit_status", "solver", "count", "the exit status of a run that ended before its solve (2 bad input, 7 out of memory; README's table)"},
+      {"error", "solver", "text", "the message of a run that ended before its solve"},
       {"stop_reason", "solver", "text", "the stopping rule that ended the run, or what stopped it"},
       {"iterations", "solver", "count", "iterations, over all load and rolling steps"},
       {"nested_start_iterations", "solver", "text", "the nested start's coarser solves, coarsest first: their iterations (not in iterations)"},
@@ -139,6 +141,7 @@ namespace dualcontact
       {"coarse_contact", "the contact covers so few points (a radius under two cells) that its error is large"},
       {"locking_risk", "degree-1 elements near nu = 0.5 lock: the force comes out too high"},
       {"coarse_tolerance", "an absolute tolerance large against the pressure's scale"},
+      {"stamp_out_of_reach", "no surface point is within the stamp's reach at this depth: no contact, zero force"},
       {"output_incomplete", "a result file could not be written whole; the message names it"},
     };
     return codes;

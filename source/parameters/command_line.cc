@@ -1,7 +1,9 @@
 #include <dualcontact/parameters/command_line.h>
 #include <dualcontact/base/input_error.h>
 #include <dualcontact/parameters/json_scene.h>
+#include <dualcontact/parameters/magnitudes.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <regex>
@@ -39,8 +41,29 @@ namespace dualcontact
            "\n"
            "Exit status: 0 converged, 2 bad input, 3 not converged within the\n"
            "iteration cap, 4 diverged, 5 a linear solve failed, 6 converged but a\n"
-           "result file could not be written, 1 internal error.\n";
+           "result file could not be written, 7 out of memory, 1 internal error;\n"
+           "128 + N when signal N ended it (130 SIGINT, 143 SIGTERM, 137 SIGKILL).\n";
   }
+
+  namespace
+  {
+    /**
+     * The format after --print-parameters at argv[i] (prm by default),
+     * moving @p i past it: a bare word is a format (a scene file has a '.'
+     * or a '/'), and one that is neither prm nor json is refused.
+     */
+    std::string print_format(int &i, const int argc, char **argv)
+    {
+      const std::string word = i + 1 < argc ? argv[i + 1] : "";
+      if (word.empty() || word[0] == '-' || word.find_first_of("./") != std::string::npos ||
+          std::filesystem::exists(word))
+        return "prm";
+      if (word != "prm" && word != "json")
+        throw InputError("command line: --print-parameters '" + word + "': unknown format (prm or json)");
+      ++i;
+      return word;
+    }
+  } // namespace
 
   CommandLine parse_command_line(int argc, char **argv)
   {
@@ -84,10 +107,7 @@ namespace dualcontact
           }
         else if (arg == "--print-parameters")
           {
-            cl.print_parameters = "prm";
-            if (i + 1 < argc &&
-                (std::string(argv[i + 1]) == "prm" || std::string(argv[i + 1]) == "json"))
-              cl.print_parameters = argv[++i];
+            cl.print_parameters = print_format(i, argc, argv);
           }
         else if (!arg.empty() && arg[0] == '-')
           throw InputError("command line: unknown option '" + arg + "' (see --help)");
@@ -198,6 +218,74 @@ namespace dualcontact
       for (std::size_t i = 0; i < sections.size(); ++i)
         prm.leave_subsection();
     }
+
+    /**
+     * deal.II follows 'include FILE' lines by recursion, so a file that
+     * includes itself, directly or through others, would overflow the stack:
+     * walk the chain first and refuse a loop, naming the line.
+     */
+    void check_includes(const std::string &file, std::vector<std::filesystem::path> &chain)
+    {
+      std::error_code       ec;
+      const auto            self = std::filesystem::weakly_canonical(file, ec);
+      std::ifstream         in(file);
+      std::string           line;
+      static const std::regex include(R"(^\s*(include|INCLUDE)\s+(.*?)\s*$)");
+      chain.push_back(self);
+      for (unsigned int n = 1; std::getline(in, line); ++n)
+        {
+          std::smatch m;
+          if (!std::regex_match(line, m, include))
+            continue;
+          // deal.II opens the name as given (relative to the working folder).
+          const std::filesystem::path target = std::filesystem::weakly_canonical(m[2].str(), ec);
+          if (std::find(chain.begin(), chain.end(), target) != chain.end())
+            throw InputError(file + ":" + std::to_string(n) + ": 'include " + m[2].str() +
+                             "' makes a loop (the file is already being read); remove it");
+          if (chain.size() > 32)
+            throw InputError(file + ":" + std::to_string(n) + ": includes nest deeper than 32 files");
+          if (std::filesystem::is_regular_file(target))
+            check_includes(m[2].str(), chain);
+        }
+      chain.pop_back();
+    }
+    /**
+     * A folder opens as a stream on Linux, and an empty file parses: both
+     * would run the built-in defaults as if they were the scene.
+     */
+    void check_scene_file(const std::string &file)
+    {
+      if (std::filesystem::is_directory(file))
+        throw InputError(file + ": is a directory, not a scene file");
+      std::ifstream probe(file);
+      if (!probe)
+        throw InputError(file + ": cannot open the scene file for reading");
+      std::string line;
+      bool        sets_something = false;
+      while (!sets_something && std::getline(probe, line))
+        {
+          if (line.rfind("\xEF\xBB\xBF", 0) == 0) // a byte-order mark
+            line.erase(0, 3);
+          sets_something = line.find_first_not_of(" \t") != std::string::npos &&
+                         line[line.find_first_not_of(" \t")] != '#';
+        }
+      if (!sets_something)
+        throw InputError(file + ": the scene file is empty (it sets no entry; "
+                                         "an all-default scene still needs one 'set' line)");
+    }
+
+    /** deal.II reads a prm scene; a UTF-8 byte-order mark (some editors write one) is no part of it. */
+    void parse_prm_scene(ParameterHandler &prm, const std::string &file)
+    {
+      std::ifstream      in(file);
+      std::ostringstream text;
+      text << in.rdbuf();
+      std::string content = text.str();
+      if (content.rfind("\xEF\xBB\xBF", 0) == 0)
+        content.erase(0, 3);
+      std::istringstream stream(content);
+      prm.parse_input(stream, file, "", /*skip_undefined=*/false);
+    }
   } // namespace
 
   EntryLocator read_scene(const CommandLine &cl, ParameterHandler &prm,
@@ -205,23 +293,7 @@ namespace dualcontact
   {
     SceneParameters::declare(prm);
 
-    {
-      // A folder opens as a stream on Linux, and an empty file parses: both
-      // would run the built-in defaults as if they were the scene.
-      if (std::filesystem::is_directory(cl.scene_file))
-        throw InputError(cl.scene_file + ": is a directory, not a scene file");
-      std::ifstream probe(cl.scene_file);
-      if (!probe)
-        throw InputError(cl.scene_file + ": cannot open the scene file for reading");
-      std::string line;
-      bool        sets_something = false;
-      while (!sets_something && std::getline(probe, line))
-        sets_something = line.find_first_not_of(" \t") != std::string::npos &&
-                         line[line.find_first_not_of(" \t")] != '#';
-      if (!sets_something)
-        throw InputError(cl.scene_file + ": the scene file is empty (it sets no entry; "
-                                         "an all-default scene still needs one 'set' line)");
-    }
+    check_scene_file(cl.scene_file);
     // A JSON scene is read entry by entry, so that each mistake names its
     // line; a prm scene by deal.II, whose messages do.
     std::map<std::string, std::string> json_lines;
@@ -240,10 +312,14 @@ namespace dualcontact
           }
       }
     else
+      {
+        std::vector<std::filesystem::path> chain;
+        check_includes(cl.scene_file, chain);
+      }
+    if (!is_json_scene(cl.scene_file))
       try
         {
-          prm.parse_input(cl.scene_file, "", /*skip_undefined=*/false,
-                          /*assert_mandatory_entries_are_found=*/false);
+          parse_prm_scene(prm, cl.scene_file);
         }
       catch (const std::exception &e)
         {
@@ -266,6 +342,7 @@ namespace dualcontact
         return json_lines.count(entry) ? json_lines.at(entry) : file;
       return locate_entry(file, entry);
     };
+    check_number_magnitudes(prm, known, locate);
     scene.parse(prm, locate);
     return locate;
   }

@@ -81,7 +81,11 @@ namespace dualcontact
             if (text[at] == '\\' && at + 1 < text.size())
               {
                 const char e = text[++at];
-                s += e == 'n' ? '\n' : e == 't' ? '\t' : e;
+                if (e == 'u')
+                  s += read_unicode_escape();
+                else
+                  s += e == 'n' ? '\n' : e == 't' ? '\t' : e == 'r' ? '\r' : e == 'b' ? '\b' :
+                       e == 'f' ? '\f' : e;
               }
             else
               s += text[at];
@@ -91,6 +95,50 @@ namespace dualcontact
           fail("a string is not closed");
         ++at;
         return s;
+      }
+
+      /** Four hex digits after "\\u" (the 'u' at @p at), as UTF-8; a surrogate pair joined. */
+      std::string read_unicode_escape()
+      {
+        const auto hex4 = [&]() {
+          if (at + 4 >= text.size())
+            fail("a \\u escape needs four hexadecimal digits");
+          unsigned int code = 0;
+          for (int i = 1; i <= 4; ++i)
+            {
+              const char c = text[at + i];
+              if (!std::isxdigit(static_cast<unsigned char>(c)))
+                fail("a \\u escape needs four hexadecimal digits");
+              code = 16 * code + (std::isdigit(static_cast<unsigned char>(c)) ? c - '0' :
+                                                                                 std::tolower(c) - 'a' + 10);
+            }
+          at += 4;
+          return code;
+        };
+        unsigned int code = hex4();
+        if (code >= 0xD800 && code < 0xDC00)
+          {
+            if (at + 2 >= text.size() || text[at + 1] != '\\' || text[at + 2] != 'u')
+              fail("a \\u escape of a high surrogate must be followed by its low one");
+            at += 2;
+            const unsigned int low = hex4();
+            if (low < 0xDC00 || low >= 0xE000)
+              fail("a \\u escape of a high surrogate must be followed by its low one");
+            code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
+          }
+        else if (code >= 0xDC00 && code < 0xE000)
+          fail("a lone low surrogate in a \\u escape");
+        std::string utf8;
+        if (code < 0x80)
+          utf8 += char(code);
+        else if (code < 0x800)
+          utf8 += {char(0xC0 | (code >> 6)), char(0x80 | (code & 0x3F))};
+        else if (code < 0x10000)
+          utf8 += {char(0xE0 | (code >> 12)), char(0x80 | ((code >> 6) & 0x3F)), char(0x80 | (code & 0x3F))};
+        else
+          utf8 += {char(0xF0 | (code >> 18)), char(0x80 | ((code >> 12) & 0x3F)),
+                   char(0x80 | ((code >> 6) & 0x3F)), char(0x80 | (code & 0x3F))};
+        return utf8;
       }
 
       /** A number, true, false or null, as written. */
@@ -172,6 +220,10 @@ namespace dualcontact
     std::ifstream      in(file);
     std::ostringstream text;
     text << in.rdbuf();
-    return Reader(file, text.str()).entries();
+    std::string content = text.str();
+    // A UTF-8 byte-order mark (some Windows editors write one) is no part of the JSON.
+    if (content.rfind("\xEF\xBB\xBF", 0) == 0)
+      content.erase(0, 3);
+    return Reader(file, content).entries();
   }
 } // namespace dualcontact

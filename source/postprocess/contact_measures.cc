@@ -47,7 +47,9 @@ namespace dualcontact
         if (!context.outcome.failure.empty())
           return {};
         if (area == 0)
-          return {"the stamp does not touch the surface: no contact, zero force"};
+          return {context.outcome.result.converged ?
+                    "the stamp does not touch the surface: no contact, zero force" :
+                    "no point is in contact at the last iterate (the run did not converge)"};
         const auto hertz = hertz_reference(context);
         auto       line  = [&](const std::string &label, const double value, const double reference) {
           std::ostringstream s;

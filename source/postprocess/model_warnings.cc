@@ -1,6 +1,7 @@
 #include <dualcontact/postprocess/postprocessor.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace dualcontact
@@ -27,6 +28,20 @@ namespace dualcontact
         const double in_contact = context.state.sets.n_in_contact() * context.engine.symmetry_factor();
         const double fewest     = context.engine.plane_strain() ? 4. : 4 * M_PI;
         std::ostringstream s;
+        double closest = std::numeric_limits<double>::infinity();
+        for (unsigned int k = 0; k < context.constraint.gap.size(); ++k)
+          closest = std::min(closest, context.constraint.gap[k]);
+        // Out of reach: no point within the stamp's reach, and the stamp's
+        // lowest point (at the origin) short of the surface too; a ball
+        // pressing in between the points is below the resolution instead.
+        const bool short_at_origin = context.stamp.height(Point<2>(0, 0)) >= context.outcome.depth;
+        if (in_contact == 0 && closest > 0 && short_at_origin)
+          {
+            s << "at depth " << context.outcome.depth
+              << " no surface point is within the stamp's reach (the smallest gap is " << closest
+              << "): no contact, zero force; a deeper Loading/Depth reaches the surface";
+            return {"stamp_out_of_reach", s.str()};
+          }
         if (in_contact == 0 && context.outcome.depth > 0)
           {
             s << "the stamp presses " << context.outcome.depth
@@ -64,7 +79,7 @@ namespace dualcontact
                  "dilatation, or Degree = 2";
             found.push_back({"locking_risk", s.str()});
           }
-        if (context.outcome.failure.empty())
+        if (context.outcome.failure.empty() && context.outcome.result.converged)
           if (auto w = resolution_warning(context); !w.second.empty())
             found.push_back(w);
         std::vector<std::string> lines;

@@ -27,6 +27,13 @@ namespace dualcontact
     /** @brief A line of an outer loop (load or rolling steps), on the same clock. */
     void note(const std::string &text);
 
+    /**
+     * @brief The run is at step @p step of @p steps of an outer loop of
+     * known length (the tangential shift's steps): the time left is then
+     * that of the steps still to come, not of the iteration at hand.
+     */
+    void set_outer_step(const std::string &name, unsigned int step, unsigned int steps);
+
   private:
     using Clock = std::chrono::steady_clock;
     std::ostream     &out;
@@ -35,6 +42,10 @@ namespace dualcontact
     /** The record and time of the last line, for the rate of convergence. */
     IterationRecord   last{};
     double            last_seconds = 0;
+    /** The outer loop: its name, step, length and the time its first step began. */
+    std::string  outer_name;
+    unsigned int outer_first = 0, outer_step = 0, outer_steps = 0;
+    double       outer_started = 0;
 
     double seconds_since(Clock::time_point t) const;
   };

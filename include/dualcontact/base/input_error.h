@@ -24,6 +24,7 @@ namespace dualcontact
     constexpr int diverged         = 4;
     constexpr int linear_solver_failed = 5;
     constexpr int output_failed        = 6; ///< converged, but a result file could not be written
+    constexpr int out_of_memory        = 7; ///< an allocation failed during the run
   } // namespace ExitCode
 
   /** @brief A user mistake; what() is the full, human-readable message. */

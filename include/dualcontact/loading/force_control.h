@@ -33,10 +33,13 @@ namespace dualcontact
   /**
    * @brief Find delta with F(delta) = @p target_force to relative tolerance
    * @p tolerance. @p solve is called with increasing load-step numbers and
-   * stops the search when its inner iteration does not converge.
+   * stops the search when its inner iteration does not converge. The steps
+   * are numbered from @p first_step (a resumed search goes on counting) up to
+   * @p max_steps.
    */
   ForceControlResult
   find_depth_for_force(double target_force, double tolerance, unsigned int max_steps,
                        double initial_depth,
-                       const std::function<DepthSolve(double depth, unsigned int step)> &solve);
+                       const std::function<DepthSolve(double depth, unsigned int step)> &solve,
+                       unsigned int first_step = 1);
 } // namespace dualcontact

@@ -43,6 +43,17 @@ namespace dualcontact
   void prepare_output_directory(const std::string &directory, const std::string &origin);
 
   /**
+   * @brief Make this process the one run writing into @p directory: an
+   * advisory lock on its lock_file_name(), held until the process ends
+   * (however it ends), with the process id in the file. Throws InputError
+   * naming the holder when another process holds it.
+   */
+  void lock_output_directory(const std::string &directory);
+
+  /** @brief ".dualcontact.lock": the lock file of an output directory. */
+  const char *lock_file_name();
+
+  /**
    * @brief Removes from @p directory the files an earlier run of dualcontact
    * wrote there (by their names: history.csv, profile_iteration_0020.csv,
    * volume_00.3.vtu, ...), so that none of them passes for this run's; any

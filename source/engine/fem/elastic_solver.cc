@@ -260,13 +260,18 @@ namespace dualcontact
                                   "Linear solver tolerance asks for more than double "
                                   "precision holds)");
       }
+    // A solve whose start already meets the tolerance runs no CG step, and
+    // the control's count is then "invalid" (2^32 - 1): that is 0 steps,
+    // not one less than a wrapped sum.
+    const unsigned int steps =
+      control.last_step() == numbers::invalid_unsigned_int ? 0 : control.last_step();
     constraints.distribute(x);
     if (stats.n_solves == 0)
       {
         stats.first_solve_seconds    = clock.wall_time();
-        stats.first_solve_iterations = control.last_step();
+        stats.first_solve_iterations = steps;
       }
-    stats.linear_iterations += control.last_step();
+    stats.linear_iterations += steps;
     ++stats.n_solves;
   }
 

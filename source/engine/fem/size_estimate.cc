@@ -1,3 +1,4 @@
+#include <dualcontact/base/memory.h>
 #include <dualcontact/engine/fem/size_estimate.h>
 
 #include <deal.II/base/mpi.h>
@@ -12,21 +13,6 @@ namespace dualcontact
 {
   using namespace dealii;
 
-  namespace
-  {
-    /** MemAvailable of /proc/meminfo in MB; a large number where it cannot be read. */
-    double free_megabytes()
-    {
-      std::ifstream in("/proc/meminfo");
-      std::string   key;
-      double        kilobytes;
-      std::string   unit;
-      while (in >> key >> kilobytes >> unit)
-        if (key == "MemAvailable:")
-          return kilobytes / 1024.;
-      return 1e12;
-    }
-  } // namespace
 
   template <int dim>
   BodySizeEstimate estimate_body_size(const Triangulation<dim> &coarse, const FiniteElementParameters &fe)
@@ -62,7 +48,8 @@ namespace dualcontact
   void check_body_size(const BodySizeEstimate &estimate, const MeshContext &context, MPI_Comm comm)
   {
     // Every rank decides on the same numbers: the least free memory of any.
-    const double      available = Utilities::MPI::min(free_megabytes(), comm);
+    const double available =
+      megabytes_available_per_rank(comm) * Utilities::MPI::n_mpi_processes(comm);
     std::ostringstream what;
     what.precision(3);
     what << "about " << estimate.cells << " cells, " << estimate.dofs << " dofs and "
@@ -71,8 +58,8 @@ namespace dualcontact
       throw entry_error(context.locate, "Body/Finite element/Global refinements",
                         "the body would need " + what.str() + ", more than the " +
                           std::to_string(long(available)) +
-                          " MB this machine has free: use fewer global or local "
-                          "refinements, or a coarser mesh");
+                          " MB this run may still take (free memory, and ulimit -v per rank): "
+                          "use fewer global or local refinements, or a coarser mesh");
     if (estimate.megabytes > 256 && Utilities::MPI::this_mpi_process(comm) == 0)
       std::cout << "  fem: building the body, " << what.str() << " (estimated)" << std::endl;
   }

@@ -4,8 +4,11 @@
 #include <dualcontact/output/friction_fields.h>
 #include <dualcontact/output/surface_vtu.h>
 
+#include <dualcontact/base/memory.h>
+
 #include <deal.II/base/mpi.h>
 
+#include <iomanip>
 #include <iostream>
 #include <new>
 #include <sstream>
@@ -14,6 +17,14 @@ namespace dualcontact
 {
   namespace
   {
+    /** "32768": megabytes as a whole number, however large. */
+    std::string whole_megabytes(const double megabytes)
+    {
+      std::ostringstream s;
+      s << std::fixed << std::setprecision(0) << megabytes;
+      return s.str();
+    }
+
     /** The elastic half-space on its square surface grid. */
     class HalfSpaceEngine : public ContactEngine
     {
@@ -35,9 +46,19 @@ namespace dualcontact
         const double megabytes =
           InfluenceOperator::estimated_bytes(grid.cells_per_side(), blocks, use_fft) / 1048576.;
         const bool root = dealii::Utilities::MPI::this_mpi_process(context.communicator) == 0;
+        // Refused before it is built, alike on every rank: an allocation
+        // that fails halfway, or succeeds into swap, is no answer.
+        const double available = megabytes_available_per_rank(context.communicator);
+        if (megabytes > available)
+          throw entry_error(context.locate, "Body/Half-space/Grid cells per side",
+                            std::to_string(grid.cells_per_side()) + " needs about " +
+                              whole_megabytes(megabytes) + " MB per rank for the influence operator" +
+                              (use_fft ? "" : " applied dense") + ", more than the " +
+                              whole_megabytes(available) + " MB this run may still take; use a smaller grid" +
+                              (use_fft ? "" : " or Influence matrix application = fft"));
         if (root && megabytes > 256)
           std::cout << "  half-space: building [B] on " << grid.cells_per_side() << " x "
-                    << grid.cells_per_side() << " cells, about " << int(megabytes)
+                    << grid.cells_per_side() << " cells, about " << whole_megabytes(megabytes)
                     << " MB per rank" << std::endl;
         try
           {
@@ -51,7 +72,7 @@ namespace dualcontact
           {
             throw entry_error(context.locate, "Body/Half-space/Grid cells per side",
                               std::to_string(grid.cells_per_side()) + " needs about " +
-                                std::to_string(int(megabytes)) +
+                                whole_megabytes(megabytes) +
                                 " MB per rank for the influence operator, and that much "
                                 "memory could not be had; use a smaller grid");
           }

@@ -125,8 +125,8 @@ namespace dualcontact
                                                  const bool use_fft)
   {
     const std::size_t cells = std::size_t(m) * m;
-    if (!use_fft)
-      return sizeof(double) * nc * cells * nc * cells;
+    if (!use_fft) // in doubles: (3 M^2)^2 entries overflow 64 bits for M beyond 2^15
+      return std::size_t(std::min(double(sizeof(double)) * nc * nc * double(cells) * double(cells), 1e19));
     const std::size_t n = 2 * std::size_t(m), n_complex = n * (n / 2 + 1);
     // nc^2 kernel spectra, nc traction spectra (none for one component),
     // the sum spectrum, the real work and input arrays.

@@ -27,8 +27,8 @@ namespace dualcontact
         H = prm.get_double("Height");
         sides_in_plane = prm.get("Sides") == "held in plane";
         prm.leave_subsection();
-        require(W > 0 && H > 0, locate, "Body/Finite element/Block/Width",
-                "block sides must be > 0");
+        require(W > 0, locate, "Body/Finite element/Block/Width", "must be > 0");
+        require(H > 0, locate, "Body/Finite element/Block/Height", "must be > 0");
         // The coarse cells are about H wide, at most 64 to a side (flatter
         // beyond): a layer thinner than W / 1024 would need cells flatter
         // than 16 : 1 or millions of them before any refinement.

@@ -2,6 +2,7 @@
 #include <dualcontact/engine/fem/body_shape.h>
 #include <dualcontact/engine/fem/cad_boundary.h>
 #include <dualcontact/engine/fem/mesh_checks.h>
+#include <dualcontact/engine/fem/msh_text.h>
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_in.h>
@@ -99,8 +100,15 @@ namespace dualcontact
         if (!std::ifstream(file))
           throw entry_error(context.locate, entry,
                             "cannot open the mesh file '" + file.string() + "'");
-        std::istringstream in(file.extension() == ".geo" ? mesh_geometry<dim>(file, context) :
-                                                           text_of(file));
+        const std::string text =
+          file.extension() == ".geo" ? mesh_geometry<dim>(file, context) : text_of(file);
+        // deal.II's reader trusts the counts it reads: a damaged file would
+        // reserve memory for them or fail with a misleading message.
+        if (const std::string problem = msh_text_problem(text); !problem.empty())
+          throw entry_error(context.locate, entry,
+                            "'" + file.string() + "' is not a readable " + std::to_string(dim) +
+                              "d gmsh mesh: " + problem);
+        std::istringstream in(text);
         try
           {
             GridIn<dim> grid_in;

@@ -1,0 +1,31 @@
+#pragma once
+
+/**
+ * @file
+ * @brief summary.json for a run that stopped before it could write its own:
+ * refused for bad input (exit 2) or out of memory (exit 7). It replaces an
+ * earlier run's summary in the directory, so that no stale success remains.
+ */
+
+#include <dualcontact/parameters/command_line.h>
+
+#include <string>
+
+namespace dualcontact
+{
+  /**
+   * @brief Where @p command_line's run writes: --output, else the scene's
+   * Output/Directory as far as @p prm holds it, else output/<scene name>;
+   * "" where no run was asked for (--check, --print-parameters, --resume, no scene).
+   */
+  std::string directory_of_failed_run(const CommandLine &command_line, ParameterHandler &prm);
+
+  /**
+   * @brief Write @p directory/summary.json saying the run ended with @p status
+   * and @p message, unless another run holds the directory (its lock) or it
+   * cannot be written: this record is the last thing a failing run does, and
+   * it fails quietly.
+   */
+  void write_failure_record(const std::string &directory, const CommandLine &command_line,
+                            int status, const std::string &message);
+} // namespace dualcontact
