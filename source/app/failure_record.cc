@@ -1,4 +1,5 @@
 #include <dualcontact/app/failure_record.h>
+#include <dualcontact/app/run_scene.h>
 #include <dualcontact/base/version.h>
 #include <dualcontact/output/files.h>
 #include <dualcontact/output/summary.h>
@@ -12,21 +13,18 @@ namespace dualcontact
     if (cl.scene_file.empty() || cl.check_only || !cl.print_parameters.empty() ||
         !cl.resume_directory.empty())
       return "";
-    if (!cl.output_directory.empty())
-      return cl.output_directory;
+    std::string scene_directory;
     try
       {
         prm.enter_subsection("Output");
-        const std::string set = prm.get("Directory");
+        scene_directory = prm.get("Directory");
         prm.leave_subsection();
-        if (!set.empty())
-          return set;
       }
     catch (...)
       {
         // Not declared yet: the scene failed before its entries were.
       }
-    return "output/" + std::filesystem::path(cl.scene_file).stem().string();
+    return output_directory(cl, scene_directory);
   }
 
   void write_failure_record(const std::string &directory, const CommandLine &cl, const int status,

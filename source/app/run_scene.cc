@@ -19,12 +19,12 @@
 
 namespace dualcontact
 {
-  std::string output_directory(const CommandLine &cl, const SceneParameters &scene)
+  std::string output_directory(const CommandLine &cl, const std::string &scene_directory)
   {
     if (!cl.output_directory.empty())
       return cl.output_directory;
-    if (!scene.output.directory.empty())
-      return scene.output.directory;
+    if (!scene_directory.empty())
+      return scene_directory;
     return "output/" + std::filesystem::path(cl.scene_file).stem().string();
   }
 
@@ -34,7 +34,7 @@ namespace dualcontact
     std::string prepare_directory(const CommandLine &cl, const SceneParameters &scene,
                                   const EntryLocator &locate, MPI_Comm comm, const bool root)
     {
-      const std::string dir = output_directory(cl, scene);
+      const std::string dir = output_directory(cl, scene.output.directory);
       std::string       problem;
       if (root)
         try

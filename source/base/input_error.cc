@@ -11,8 +11,11 @@ namespace dualcontact
 {
   namespace
   {
-    std::string trim(const std::string &s)
+    /** @p s without the spaces around it (and a UTF-8 byte-order mark before a first line). */
+    std::string trim(std::string s)
     {
+      if (s.rfind("\xEF\xBB\xBF", 0) == 0)
+        s.erase(0, 3);
       const auto begin = s.find_first_not_of(" \t\r");
       if (begin == std::string::npos)
         return "";

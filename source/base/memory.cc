@@ -15,7 +15,7 @@ namespace dualcontact
   namespace
   {
     /** The value of "key: N kB" in @p file, in MB; +inf where it cannot be read. */
-    double kilobyte_field(const char *file, const std::string &wanted)
+    double megabytes_field(const char *file, const std::string &wanted)
     {
       std::ifstream in(file);
       std::string   key, unit;
@@ -32,7 +32,7 @@ namespace dualcontact
       rlimit limit{};
       if (getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY)
         return std::numeric_limits<double>::infinity();
-      const double used = kilobyte_field("/proc/self/status", "VmSize:");
+      const double used = megabytes_field("/proc/self/status", "VmSize:");
       return std::max(0., double(limit.rlim_cur) / 1048576. - (std::isinf(used) ? 0. : used));
     }
   } // namespace
@@ -40,7 +40,7 @@ namespace dualcontact
   double megabytes_available_per_rank(MPI_Comm comm, const double virtual_per_resident)
   {
     const unsigned int ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
-    const double       own   = std::min(kilobyte_field("/proc/meminfo", "MemAvailable:") / ranks,
+    const double       own   = std::min(megabytes_field("/proc/meminfo", "MemAvailable:") / ranks,
                                          address_space_left() / virtual_per_resident);
     // MPI's min of +inf is +inf; a large finite number prints better.
     return std::min(dealii::Utilities::MPI::min(own, comm), 1e12);

@@ -96,8 +96,8 @@ namespace dualcontact
   {
     // flock: the kernel lets go when the process ends, however it ends, so a
     // killed run leaves no lock that must be removed by hand. The descriptor
-    // stays open for the life of the process.
-    // Held already by this process (a failure record after the run began).
+    // stays open for the life of the process, and a second call for the
+    // same directory (a failure record after the run began) keeps it.
     static std::vector<std::filesystem::path> held;
     std::error_code                           ignored;
     const auto canonical = std::filesystem::weakly_canonical(directory, ignored);
@@ -121,8 +121,9 @@ namespace dualcontact
       }
     held.push_back(canonical);
     const std::string pid = std::to_string(::getpid());
-    if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.c_str(), pid.size(), 0) < 0)
-      { /* the lock holds without the process id in it */ }
+    // The process id is for the message of a run refused; the lock holds without it.
+    [[maybe_unused]] const bool written =
+      ::ftruncate(fd, 0) == 0 && ::pwrite(fd, pid.c_str(), pid.size(), 0) == ssize_t(pid.size());
   }
 
   const char *lock_file_name()

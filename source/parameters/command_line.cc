@@ -249,6 +249,7 @@ namespace dualcontact
         }
       chain.pop_back();
     }
+
     /**
      * A folder opens as a stream on Linux, and an empty file parses: both
      * would run the built-in defaults as if they were the scene.
@@ -257,35 +258,19 @@ namespace dualcontact
     {
       if (std::filesystem::is_directory(file))
         throw InputError(file + ": is a directory, not a scene file");
-      std::ifstream probe(file);
-      if (!probe)
+      if (!std::ifstream(file))
         throw InputError(file + ": cannot open the scene file for reading");
-      std::string line;
-      bool        sets_something = false;
+      std::istringstream probe(scene_text(file));
+      std::string        line;
+      bool               sets_something = false;
       while (!sets_something && std::getline(probe, line))
-        {
-          if (line.rfind("\xEF\xBB\xBF", 0) == 0) // a byte-order mark
-            line.erase(0, 3);
-          sets_something = line.find_first_not_of(" \t") != std::string::npos &&
+        sets_something = line.find_first_not_of(" \t") != std::string::npos &&
                          line[line.find_first_not_of(" \t")] != '#';
-        }
       if (!sets_something)
         throw InputError(file + ": the scene file is empty (it sets no entry; "
                                          "an all-default scene still needs one 'set' line)");
     }
 
-    /** deal.II reads a prm scene; a UTF-8 byte-order mark (some editors write one) is no part of it. */
-    void parse_prm_scene(ParameterHandler &prm, const std::string &file)
-    {
-      std::ifstream      in(file);
-      std::ostringstream text;
-      text << in.rdbuf();
-      std::string content = text.str();
-      if (content.rfind("\xEF\xBB\xBF", 0) == 0)
-        content.erase(0, 3);
-      std::istringstream stream(content);
-      prm.parse_input(stream, file, "", /*skip_undefined=*/false);
-    }
   } // namespace
 
   EntryLocator read_scene(const CommandLine &cl, ParameterHandler &prm,
@@ -315,16 +300,16 @@ namespace dualcontact
       {
         std::vector<std::filesystem::path> chain;
         check_includes(cl.scene_file, chain);
+        try
+          {
+            std::istringstream text(scene_text(cl.scene_file));
+            prm.parse_input(text, cl.scene_file, "", /*skip_undefined=*/false);
+          }
+        catch (const std::exception &e)
+          {
+            throw InputError(describe_parse_error(cl.scene_file, e));
+          }
       }
-    if (!is_json_scene(cl.scene_file))
-      try
-        {
-          parse_prm_scene(prm, cl.scene_file);
-        }
-      catch (const std::exception &e)
-        {
-          throw InputError(describe_parse_error(cl.scene_file, e));
-        }
 
     const std::set<std::string> known = declared_entry_paths(prm);
     std::set<std::string>       overridden;

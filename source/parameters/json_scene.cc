@@ -215,15 +215,19 @@ namespace dualcontact
     return file.size() >= 5 && file.compare(file.size() - 5, 5, ".json") == 0;
   }
 
-  std::vector<JsonEntry> read_json_entries(const std::string &file)
+  std::string scene_text(const std::string &file)
   {
     std::ifstream      in(file);
     std::ostringstream text;
     text << in.rdbuf();
     std::string content = text.str();
-    // A UTF-8 byte-order mark (some Windows editors write one) is no part of the JSON.
     if (content.rfind("\xEF\xBB\xBF", 0) == 0)
       content.erase(0, 3);
-    return Reader(file, content).entries();
+    return content;
+  }
+
+  std::vector<JsonEntry> read_json_entries(const std::string &file)
+  {
+    return Reader(file, scene_text(file)).entries();
   }
 } // namespace dualcontact

@@ -14,8 +14,8 @@
 namespace dualcontact
 {
   /**
-   * @brief Where @p command_line's run writes: --output, else the scene's
-   * Output/Directory as far as @p prm holds it, else output/<scene name>;
+   * @brief Where @p command_line's run writes (output_directory(), with the
+   * scene's Output/Directory as far as @p prm holds it);
    * "" where no run was asked for (--check, --print-parameters, --resume, no scene).
    */
   std::string directory_of_failed_run(const CommandLine &command_line, ParameterHandler &prm);

@@ -21,6 +21,9 @@ namespace dualcontact
                 const ParameterHandler &prm, const EntryLocator &locate,
                 MPI_Comm communicator);
 
-  /** @brief The directory results go to: --output, Output/Directory, or output/<scene name>. */
-  std::string output_directory(const CommandLine &command_line, const SceneParameters &scene);
+  /**
+   * @brief The directory results go to: --output, else @p scene_directory
+   * (the scene's Output/Directory), else output/<scene name>.
+   */
+  std::string output_directory(const CommandLine &command_line, const std::string &scene_directory);
 } // namespace dualcontact

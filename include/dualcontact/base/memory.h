@@ -15,9 +15,8 @@ namespace dualcontact
    * least, over the ranks, of the machine's MemAvailable shared among the
    * ranks and of the room left under the process's address-space limit
    * (ulimit -v) divided by @p virtual_per_resident, the address space a
-   * resident megabyte costs (the allocator's and the libraries' reserves:
-   * a finite body's run peaked at 1.6 GB of address space for 0.9 GB
-   * resident). Collective.
+   * resident megabyte costs (the allocator's and the libraries' reserves
+   * are mapped but never touched). Collective.
    */
   double megabytes_available_per_rank(MPI_Comm comm, double virtual_per_resident = 1.5);
 } // namespace dualcontact

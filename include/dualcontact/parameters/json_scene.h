@@ -30,6 +30,12 @@ namespace dualcontact
    */
   std::vector<JsonEntry> read_json_entries(const std::string &file);
 
+  /**
+   * @brief The text of the scene file @p file (prm or JSON), without the
+   * UTF-8 byte-order mark some editors write before it.
+   */
+  std::string scene_text(const std::string &file);
+
   /** @brief Whether @p file is read as JSON (its name ends in .json). */
   bool is_json_scene(const std::string &file);
 } // namespace dualcontact

@@ -32,12 +32,16 @@ namespace dualcontact
       return words;
     }
 
-    /** The index of the line that is exactly @p marker, or lines.size(). */
+    /** The index of the line that is @p marker (spaces around it aside), or lines.size(). */
     std::size_t find_line(const std::vector<std::string> &lines, const std::string &marker)
     {
       for (std::size_t i = 0; i < lines.size(); ++i)
-        if (words_of(lines[i]) == std::vector<std::string>{marker})
-          return i;
+        {
+          const auto b = lines[i].find_first_not_of(" \t");
+          if (b != std::string::npos && lines[i].compare(b, marker.size(), marker) == 0 &&
+              lines[i].find_first_not_of(" \t", b + marker.size()) == std::string::npos)
+            return i;
+        }
       return lines.size();
     }
 
