@@ -34,7 +34,7 @@ namespace
     if (scene.body.engine == Engine::finite_element)
       {
         const auto            &fe = scene.body.fe;
-        const MeshContext      context{cl.scene_file, locate, fe.symmetry};
+        const MeshContext      context = mesh_context(scene, cl.scene_file, locate);
         const BodySizeEstimate e = fe.dimension == 2 ? check_body_mesh<2>(fe, context, comm) :
                                                        check_body_mesh<3>(fe, context, comm);
         if (root)

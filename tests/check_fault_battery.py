@@ -8,6 +8,9 @@ CHECK is one of:
                    line named) under a 4 GB address-space limit, not a 24 GB
                    allocation;
   mesh-nan         a NaN node coordinate: refused naming the coordinate;
+  mesh-scaled      the mesh scaled by 1e-12 under the scene's depth: refused
+                   naming Loading/Depth and the body's extent, before the
+                   body is built (it ended as "diverged, try a smaller step");
   self-include     a prm file that includes itself: refused naming the line;
   stale-summary    a refused run into a directory that holds a converged
                    run: summary.json says exit 2, not converged;
@@ -80,6 +83,20 @@ def mesh_nan(dc, top, out):
         return lines
     p = run([dc, "--output", out + "/run", mesh_scene(top, out, edit)], limit_mb=4096)
     expect_refusal(p, r"line 7: the node coordinate 'nan' is not a finite number", out + "/run")
+
+
+def mesh_scaled(dc, top, out):
+    def edit(lines):
+        start = lines.index("$Nodes\n")
+        for i in range(start + 2, start + 2 + int(lines[start + 1])):
+            words = lines[i].split()
+            lines[i] = " ".join([words[0]] + [repr(float(x) * 1e-12) for x in words[1:]]) + "\n"
+        return lines
+    p = run([dc, "--output", out + "/run", mesh_scene(top, out, edit)])
+    expect_refusal(p, r"entry 'Loading/Depth': the stamp would pass through the body: depth 0\.03 is not "
+                      r"less than the body's extent 1\.2e-12", out + "/run")
+    if "building the body" in p.stdout:
+        fail("the body was built before the refusal")
 
 
 def self_include(dc, top, out):
@@ -156,7 +173,8 @@ def exit_statuses(dc, top, out):
             fail(f"--help does not mention exit status {status}")
 
 
-CHECKS = {"mesh-version": mesh_version, "mesh-nan": mesh_nan, "self-include": self_include,
+CHECKS = {"mesh-version": mesh_version, "mesh-nan": mesh_nan, "mesh-scaled": mesh_scaled,
+          "self-include": self_include,
           "stale-summary": stale_summary, "lock": lock, "memory-limit": memory_limit,
           "exit-statuses": exit_statuses}
 

@@ -23,16 +23,6 @@ namespace dualcontact
         , locate(context.locate)
         , fem(make_body(context))
       {
-        // A stamp as deep as the body passes through it: linear elasticity
-        // would still give a force, and it would mean nothing.
-        const double thickness = fem->depth_extent();
-        if (scene.loading.mode == LoadingMode::depth && scene.loading.depth >= thickness)
-          {
-            std::ostringstream why;
-            why << "the stamp would pass through the body: depth " << scene.loading.depth
-                << " is not less than the body's extent " << thickness << " along x3 (into the body)";
-            throw entry_error(context.locate, "Loading/Depth", why.str());
-          }
         // The greatest possible contact zone: the part of S_c the stamp can
         // reach within the gap bound. Only it takes part in the iteration.
         const auto &fe   = scene.body.fe;
@@ -265,7 +255,7 @@ namespace dualcontact
         dealii::TimerOutput::Scope scope(context.timer, "fem: setup");
         const auto &body = context.scene.body;
         return std::make_unique<FemSurfaceOperator<dim>>(
-          body.fe, MeshContext{context.scene_file, context.locate, body.fe.symmetry},
+          body.fe, mesh_context(context.scene, context.scene_file, context.locate),
           context.communicator, context.scene.material.shear_modulus,
           context.scene.material.poisson_ratio, context.timer);
       }

@@ -5,6 +5,9 @@
 #include <deal.II/distributed/tria.h>
 #include <deal.II/grid/grid_tools.h>
 
+#include <algorithm>
+#include <sstream>
+
 namespace dualcontact
 {
   using namespace dealii;
@@ -30,6 +33,15 @@ namespace dualcontact
     }
   } // namespace
 
+  MeshContext mesh_context(const SceneParameters &scene, const std::string &scene_file,
+                           const EntryLocator &locate)
+  {
+    MeshContext context{scene_file, locate, scene.body.fe.symmetry};
+    if (scene.loading.mode == LoadingMode::depth)
+      context.depth = scene.loading.depth;
+    return context;
+  }
+
   template <int dim>
   BodySizeEstimate make_checked_coarse_mesh(Triangulation<dim> &coarse, const FiniteElementParameters &fe,
                                             const MeshContext &context, MPI_Comm comm)
@@ -43,6 +55,19 @@ namespace dualcontact
                         "a mesh of " + std::string(dim == 3 ? "tetrahedra" : "triangles") +
                           " is refined only globally: set it to 0 and grade the mesh in "
                           "gmsh (a Field towards the contact, doc/gmsh.md)");
+    // A stamp as deep as the body passes through it: linear elasticity would
+    // still give a force, and it would mean nothing. Refused before the mesh
+    // is refined (the body's extent is its coarse vertices').
+    double extent = 0;
+    for (const auto &vertex : coarse.get_vertices())
+      extent = std::max(extent, vertex[dim - 1]);
+    if (context.depth >= extent)
+      {
+        std::ostringstream why;
+        why << "the stamp would pass through the body: depth " << context.depth
+            << " is not less than the body's extent " << extent << " along x3 (into the body)";
+        throw entry_error(context.locate, "Loading/Depth", why.str());
+      }
     const BodySizeEstimate estimate = estimate_body_size(coarse, fe);
     check_body_size(estimate, context, comm);
     return estimate;

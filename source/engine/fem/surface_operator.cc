@@ -44,17 +44,6 @@ namespace dualcontact
   }
 
   template <int dim>
-  double FemSurfaceOperator<dim>::depth_extent() const
-  {
-    double deepest = 0;
-    for (const auto &cell : space.tria->active_cell_iterators())
-      if (cell->is_locally_owned())
-        for (const unsigned int v : cell->vertex_indices())
-          deepest = std::max(deepest, cell->vertex(v)[dim - 1]);
-    return dealii::Utilities::MPI::max(deepest, space.tria->get_communicator());
-  }
-
-  template <int dim>
   void FemSurfaceOperator<dim>::restrict_contact_points(const std::vector<unsigned int> &keep)
   {
     std::vector<Tensor<1, 3>> kept;

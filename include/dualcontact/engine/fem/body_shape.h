@@ -15,6 +15,7 @@
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/grid/tria.h>
 
+#include <limits>
 #include <string>
 
 namespace dualcontact
@@ -37,6 +38,8 @@ namespace dualcontact
     std::string  scene_file; ///< relative mesh files are found from its folder
     EntryLocator locate; ///< for messages naming the shape's entries
     Symmetry     symmetry;
+    /** The stamp's prescribed depth (Loading/Depth), which must be less than the body's extent along x3; -inf: none (force control). */
+    double depth = -std::numeric_limits<double>::infinity();
   };
 
   class BodyShape

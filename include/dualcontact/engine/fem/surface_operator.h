@@ -76,8 +76,6 @@ namespace dualcontact
                       const ContactPointFields &fields) const;
 
     dealii::types::global_dof_index n_dofs() const { return space.dof_handler.n_dofs(); }
-    /** @brief The body's extent along x3 (into the body) from the plane x3 = 0 of first contact. Collective. */
-    double depth_extent() const;
     const SolveStatistics          &statistics() const { return stats; }
     /** @brief "P1 tetrahedra", "Q2 hexahedra", ...: what the body is meshed with. */
     std::string element_name() const;
