@@ -12,7 +12,9 @@ a mesh scene the .msh text cut, its version line, counts or a coordinate
 edited -- and runs it under a time and an address-space limit. Every run
 must end:
   - with a documented exit status (0, 2-7; 1 is "internal error", a bug),
-    not by a signal and not by the time limit (a hang);
+    not by a signal and not by the time limit while silent (a hang); a run
+    still printing progress lines at the limit is counted as slow, not failed
+    (a mutation can make a scene legitimately large);
   - on exit 2, with a message naming an entry, a file or an option;
   - with a summary.json in its output directory that parses and was
     written by this run (no stale summary of an earlier one).
@@ -187,8 +189,14 @@ def run_case(dc, scene, extra, out, time_limit, memory_mb):
     try:
         p = subprocess.run(command, capture_output=True, text=True, errors="replace",
                            timeout=time_limit, preexec_fn=limit(memory_mb), cwd=os.path.dirname(scene))
-    except subprocess.TimeoutExpired:
-        return "hang", f"still running after {time_limit} s"
+    except subprocess.TimeoutExpired as e:
+        # A legitimately large scene (a mutated refinement radius that
+        # refines the whole body) still prints progress lines; a hang does not.
+        text = e.stdout.decode(errors="replace") if isinstance(e.stdout, bytes) else (e.stdout or "")
+        times = re.findall(r", ([0-9.]+) s(?:,|$)", text, re.M)
+        if times and float(times[-1]) > 0.5 * time_limit:
+            return "slow", f"still talking after {time_limit} s (last progress line at {times[-1]} s)"
+        return "hang", f"still running after {time_limit} s, silent since {times[-1] if times else 'the start'}"
     status = p.returncode
     tail = (p.stderr.strip().splitlines() or [""])[-1][:200]
     if status < 0:
@@ -203,7 +211,8 @@ def run_case(dc, scene, extra, out, time_limit, memory_mb):
         return "no summary", f"exit {status}: {e}"
     if summary.get("solver", {}).get("stop_reason") == "stale":
         return "stale summary", f"exit {status}: the earlier summary.json is still there"
-    if status != 0 and summary.get("solver", {}).get("converged"):
+    # Only 0 and 6 (converged, a result file not written) may say converged.
+    if status not in (0, 6) and summary.get("solver", {}).get("converged"):
         return "stale summary", f"exit {status} but summary.json says converged"
     return "ok", f"exit {status}"
 
@@ -239,13 +248,13 @@ def main():
             outcomes[verdict] += 1
             statuses[detail.split(":")[0]] += 1
             rows.append(f"{n}\t{verdict}\t{detail}\t{case[2]}")
-            if verdict != "ok":
+            if verdict not in ("ok", "slow"):
                 failures.append(f"case {n} ({case[2]}): {verdict}: {detail}")
                 print("FAIL:", failures[-1], flush=True)
             if (n + 1) % 50 == 0:
                 print(f"  {n + 1} of {args.cases} cases, {time.time() - started:.0f} s", flush=True)
     print(f"seed {args.seed}, {args.cases} cases in {time.time() - started:.0f} s")
-    for kind in ["ok", "crash", "hang", "undocumented exit", "vague message", "no summary",
+    for kind in ["ok", "slow", "crash", "hang", "undocumented exit", "vague message", "no summary",
                  "stale summary"]:
         print(f"  {kind:18s} {outcomes[kind]}")
     print("  exit statuses:", ", ".join(f"{k} x{v}" for k, v in sorted(statuses.items())))

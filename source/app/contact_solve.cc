@@ -55,13 +55,8 @@ namespace dualcontact
           if (first_contact && !resumed)
             if (auto guess = first_contact(constraint.gap, engine.body().point_areas(), outcome))
               form->expect_contact(std::move(*guess));
-          outcome.step = scheme->uses_step() ? scene.solver.step_size : 0.;
           // The step-size estimate solves too: inside, so a failed solve is reported.
-          if (resumed)
-            outcome.step = resumed->step_size;
-          else if (scheme->uses_step() &&
-                   scene.solver.step_meaning == StepMeaning::fraction_of_stable_limit)
-            outcome.step *= stable_step_limit(*form) * scheme->stable_step_factor();
+          outcome.step = first_step();
           if (!resumed || resumed->stage == SolveStage::normal)
             {
               if (scene.loading.mode == LoadingMode::force)
@@ -100,6 +95,20 @@ namespace dualcontact
       }
     outcome.iterations            = next_iteration > 0 ? next_iteration - 1 : 0;
     outcome.contact_solve_seconds = section_seconds(timer, "contact solve");
+  }
+
+  double ContactSolve::first_step()
+  {
+    if (resumed)
+      return resumed->step_size;
+    if (!scheme->uses_step() || scene.solver.step_meaning != StepMeaning::fraction_of_stable_limit)
+      return scheme->uses_step() ? scene.solver.step_size : 0.;
+    // On a large finite body each power-iteration step is an elastic solve: say so.
+    const auto talk = [&](const unsigned int s) {
+      if (root)
+        progress.note("estimating the stable step: power iteration " + std::to_string(s) + " of 30");
+    };
+    return scene.solver.step_size * stable_step_limit(*form, 30, talk) * scheme->stable_step_factor();
   }
 
   SurfaceState ContactSolve::final_state() const

@@ -7,7 +7,8 @@
 
 namespace dualcontact
 {
-  double largest_eigenvalue(Formulation &form, const unsigned int n_steps)
+  double largest_eigenvalue(Formulation &form, const unsigned int n_steps,
+                            const PowerStepObserver &observe)
   {
     SurfaceField    v(form.n_points(), form.n_components()), w;
     Vector<double> &values = v.values();
@@ -26,13 +27,16 @@ namespace dualcontact
           break;
         v = w;
         v.values() /= norm;
+        if (observe)
+          observe(s + 1);
       }
     return lambda;
   }
 
-  double stable_step_limit(Formulation &form, const unsigned int n_steps)
+  double stable_step_limit(Formulation &form, const unsigned int n_steps,
+                           const PowerStepObserver &observe)
   {
-    return 2. / (1.02 * largest_eigenvalue(form, n_steps));
+    return 2. / (1.02 * largest_eigenvalue(form, n_steps, observe));
   }
 
   namespace

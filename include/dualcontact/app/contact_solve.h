@@ -84,6 +84,8 @@ namespace dualcontact
     std::optional<SurfaceField> resumed_target(SolveStage at, unsigned int step);
     /** checkpoint.txt, when Output/Checkpoint interval has passed since the last, or @p now (rank 0). */
     void write_checkpoint_if_due(unsigned int iteration, bool now);
+    /** The step rho: the checkpoint's, the scene's, or its fraction of the estimated stable limit (with progress lines). */
+    double first_step();
     void resume_from(const Checkpoint &checkpoint);
 
     /** One inner iteration at approach @p depth, counted as load step @p step. */

@@ -9,16 +9,23 @@
 
 #include <dualcontact/contact/formulation.h>
 
+#include <functional>
+
 namespace dualcontact
 {
+  /** @brief Called after each power-iteration step with its number (from 1), for progress lines. */
+  using PowerStepObserver = std::function<void(unsigned int step)>;
+
   /**
    * @brief lambda_max of the form's linear part from @p n_steps power
    * iterations (which approach it from below).
    */
-  double largest_eigenvalue(Formulation &form, unsigned int n_steps = 30);
+  double largest_eigenvalue(Formulation &form, unsigned int n_steps = 30,
+                            const PowerStepObserver &observe = {});
 
   /** @brief 2 / lambda_max, lambda_max enlarged by 2 % for the power iteration's shortfall. */
-  double stable_step_limit(Formulation &form, unsigned int n_steps = 30);
+  double stable_step_limit(Formulation &form, unsigned int n_steps = 30,
+                           const PowerStepObserver &observe = {});
 
   /** @brief The extreme eigenvalues of a symmetric linear part, as Lanczos found them. */
   struct ExtremeEigenvalues
