@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """A grid whose influence operator cannot be allocated (M = 2048 under a
 1.5 GB address-space limit) is refused with a message naming the entry and
-the memory it needs (exit 2), after saying how much it is about to build;
-it used to end in a segmentation fault.
+the memory it needs (exit 2): before it is built when the estimate exceeds
+the address space left, else when the allocation fails after saying how
+much it is about to build; it used to end in a segmentation fault.
 
   check_memory_limit.py DUALCONTACT TOP
 """
@@ -28,9 +29,13 @@ except (ValueError, OSError) as e:
     print(f"SKIPPED: cannot limit the address space here ({e})")
     sys.exit(0)
 print(run.stdout[-400:], run.stderr[-400:])
-ok = (run.returncode == 2 and "about 512 MB" in run.stdout
-      and "entry 'Body/Half-space/Grid cells per side': 2048 needs about 512 MB" in run.stderr)
-if not ok and "building [B]" not in run.stdout:
+# Refused before it is built (the estimate against the address space left),
+# or when the allocation failed after "building [B] ... about 512 MB".
+named = "entry 'Body/Half-space/Grid cells per side': 2048 needs about 512 MB per rank" in run.stderr
+before = "more than the" in run.stderr and "this run may still take" in run.stderr
+after = "about 512 MB" in run.stdout and "that much memory could not be had" in run.stderr
+ok = run.returncode == 2 and named and (before or after)
+if not ok and "MPI rank(s)" not in run.stdout:
     # It never reached the operator: the libraries alone want more here.
     print(f"SKIPPED: the program does not start under a {limit >> 20} MB limit on this machine")
     sys.exit(0)

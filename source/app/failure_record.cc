@@ -1,10 +1,14 @@
 #include <dualcontact/app/failure_record.h>
 #include <dualcontact/app/run_scene.h>
+#include <dualcontact/base/memory.h>
 #include <dualcontact/base/version.h>
 #include <dualcontact/output/files.h>
 #include <dualcontact/output/summary.h>
+#include <dualcontact/output/summary_schema.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <iostream>
 
 namespace dualcontact
 {
@@ -45,7 +49,9 @@ namespace dualcontact
         summary.add("scene_file", std::filesystem::absolute(cl.scene_file).string());
         summary.add("converged", false);
         summary.add("exit_status", long(status));
-        summary.add("stop_reason", status == ExitCode::bad_input ? "refused: bad input" : "out of memory");
+        summary.add("stop_reason", status == ExitCode::bad_input     ? "refused: bad input" :
+                                   status == ExitCode::out_of_memory ? "out of memory" :
+                                                                       "ended by a library");
         summary.add("error", message);
         write_file_atomically(directory + "/summary.json", [&](std::ostream &o) { summary.write_json(o); });
       }
@@ -53,5 +59,55 @@ namespace dualcontact
       {
         // Held by another run, or not writable: nothing more to be done.
       }
+  }
+
+  namespace
+  {
+    /** The armed record (one run per process); empty when disarmed. */
+    struct ArmedRecord
+    {
+      bool        armed = false;
+      std::string directory;
+      CommandLine command_line;
+    };
+
+    ArmedRecord &armed_record()
+    {
+      static ArmedRecord record;
+      return record;
+    }
+
+    extern "C" void record_library_exit()
+    {
+      ArmedRecord &record = armed_record();
+      if (!record.armed)
+        return;
+      record.armed      = false;
+      const bool memory = memory_nearly_exhausted();
+      const int  status = memory ? ExitCode::out_of_memory : ExitCode::internal_error;
+      const std::string message =
+        memory ? "out of memory inside a library (Trilinos), which ended the process (its own "
+                 "message is above): use a coarser mesh, or more memory" :
+                 "a library (Trilinos) ended the process during the run (its own message is above)";
+      std::cerr << "dualcontact: error: " << message << std::endl;
+      write_failure_record(record.directory, record.command_line, status, message);
+      std::_Exit(status);
+    }
+  } // namespace
+
+  LibraryExitRecord::LibraryExitRecord(const std::string &directory, const CommandLine &cl)
+  {
+    // exit() destroys the function-local statics made after a handler was
+    // registered before it calls that handler: make those the record uses first.
+    armed_record();
+    build_info();
+    summary_schema(), summary_sections(), summary_warning_codes();
+    static const bool registered = std::atexit(record_library_exit) == 0;
+    armed_record() = {registered, directory, cl};
+  }
+
+  LibraryExitRecord::~LibraryExitRecord()
+  {
+    armed_record().armed = false;
   }
 } // namespace dualcontact

@@ -1,5 +1,6 @@
 #include <dualcontact/app/checkpoint.h>
 #include <dualcontact/app/contact_solve.h>
+#include <dualcontact/app/failure_record.h>
 #include <dualcontact/app/nested_start.h>
 #include <dualcontact/app/run_scene.h>
 #include <dualcontact/app/screen_log.h>
@@ -80,6 +81,34 @@ namespace dualcontact
           out << line << '\n';
         }
       return out.str();
+    }
+
+    /**
+     * parameters.prm, and the input as given, byte for byte, beside it (a
+     * resumed run keeps the original's). Rank 0. A file that cannot be
+     * written is a warning: returns false then.
+     */
+    bool write_inputs(const CommandLine &cl, const ParameterHandler &prm, const std::string &dir,
+                      const bool resuming)
+    {
+      try
+        {
+          std::ostringstream parameters;
+          prm.print_parameters(parameters, ParameterHandler::ShortPRM);
+          write_file_atomically(dir + "/parameters.prm", [&](std::ostream &o) {
+            o << with_absolute_paths(parameters.str(), cl.scene_file);
+          });
+          const auto extension = std::filesystem::path(cl.scene_file).extension().string();
+          if (!resuming)
+            write_file_atomically(dir + "/input" + (extension == ".json" ? ".json" : ".prm"),
+                                  [&](std::ostream &o) { o << std::ifstream(cl.scene_file).rdbuf(); });
+          return true;
+        }
+      catch (const OutputError &e)
+        {
+          std::cerr << "dualcontact: warning: " << e.what() << "\n";
+          return false;
+        }
     }
 
     /**
@@ -187,6 +216,8 @@ namespace dualcontact
     const bool root    = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
     dealii::ConditionalOStream out(std::cout, root);
     const std::string          dir = prepare_directory(cl, scene, locate, comm, root);
+    // A library's exit() in the middle of the run still leaves a summary.
+    const LibraryExitRecord    library_exit_record(root ? dir : "", cl);
     std::optional<ScreenLog>   log;
     // Read before anything is written, so that a run that cannot resume leaves the directory as it was.
     const bool                resuming = !cl.resume_directory.empty();
@@ -197,27 +228,7 @@ namespace dualcontact
       log.emplace(dir + "/log.txt", resuming);
     out << version_line() << ", " << dealii::Utilities::MPI::n_mpi_processes(comm)
         << " MPI rank(s)\n";
-    bool output_complete = true;
-    if (root)
-      try
-        {
-          std::ostringstream parameters;
-          prm.print_parameters(parameters, ParameterHandler::ShortPRM);
-          write_file_atomically(dir + "/parameters.prm", [&](std::ostream &o) {
-            o << with_absolute_paths(parameters.str(), cl.scene_file);
-          });
-          // The input as given, byte for byte, beside the full record (a
-          // resumed run keeps the original's).
-          const auto extension = std::filesystem::path(cl.scene_file).extension().string();
-          if (!resuming)
-            write_file_atomically(dir + "/input" + (extension == ".json" ? ".json" : ".prm"),
-                                  [&](std::ostream &o) { o << std::ifstream(cl.scene_file).rdbuf(); });
-        }
-      catch (const OutputError &e)
-        {
-          std::cerr << "dualcontact: warning: " << e.what() << "\n";
-          output_complete = false;
-        }
+    bool output_complete = !root || write_inputs(cl, prm, dir, resuming);
 
     // Timings of every part; local to this rank, so no part's timer is collective.
     dealii::TimerOutput timer(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);

@@ -37,8 +37,8 @@ namespace dualcontact
       {"contact_points", "mesh", "count", "surface points the iteration works on (grid cells or S_c nodes)"},
 
       {"converged", "solver", "bool", "whether the stopping rule was met"},
-      {"exit_status", "solver", "count", "the exit status of a run that ended before its solve (2 bad input, 7 out of memory; README's table)"},
-      {"error", "solver", "text", "the message of a run that ended before its solve"},
+      {"exit_status", "solver", "count", "the exit status of a run that ended before its solve or inside a library (2 bad input, 7 out of memory, 1 a library's exit; README's table)"},
+      {"error", "solver", "text", "the message of a run that ended before its solve or inside a library"},
       {"stop_reason", "solver", "text", "the stopping rule that ended the run, or what stopped it"},
       {"iterations", "solver", "count", "iterations, over all load and rolling steps"},
       {"nested_start_iterations", "solver", "text", "the nested start's coarser solves, coarsest first: their iterations (not in iterations)"},

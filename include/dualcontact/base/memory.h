@@ -19,4 +19,11 @@ namespace dualcontact
    * are mapped but never touched). Collective.
    */
   double megabytes_available_per_rank(MPI_Comm comm, double virtual_per_resident = 1.5);
+
+  /**
+   * @brief Whether this process has all but used up its memory: less than a
+   * tenth of its address-space limit left, or of the machine's memory
+   * available. Not collective (for a process that is ending).
+   */
+  bool memory_nearly_exhausted();
 } // namespace dualcontact
