@@ -36,7 +36,7 @@ s = summary_file.load(os.path.join(out, "summary.json"))
 bad = []
 print(f"Q/(fP) = {s['tangential_force_ratio']:.4g}, stick area {s['stick_area']:.4g}, slip area "
       f"{s['slip_area']:.4g}, stick radius {s['stick_radius']:.4g} (closed form "
-      f"{s['cattaneo_mindlin_stick_radius']:.4g}), contact radius {s['contact_radius']:.4g}")
+      f"{s.get('cattaneo_mindlin_stick_radius', 'none')}), contact radius {s['contact_radius']:.4g}")
 if abs(s["stick_area"] + s["slip_area"] - s["contact_area"]) > 1e-9 * s["contact_area"]:
     bad.append("stick + slip areas differ from the contact area")
 if not (s["stick_area"] > 0 and s["slip_area"] > 0 and 0 < s["tangential_force_ratio"] < 1):

@@ -80,6 +80,12 @@ def compare(first, second, tolerance):
             bad += 1
             continue
         a, b = (summary_file.load(p) for p in paths)
+        refused = [d for d, s in zip((first, second), (a, b)) if "total_force" not in s]
+        if refused:
+            # A scene one of the two builds does not know (new entries): nothing to compare.
+            print(f"{name:36s} refused in {', '.join(refused)}: {(a if 'total_force' not in a else b).get('error', '')}")
+            bad += len(refused) == 2
+            continue
         keys = KEYS + [k for k in OPTIONAL_KEYS if k in a and k in b]
         floor = 1e-9 * abs(a["total_force"])
         moved = [f"{k} {a[k]:.10g} -> {b[k]:.10g}" for k in keys

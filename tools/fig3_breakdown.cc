@@ -68,7 +68,7 @@ namespace
   public:
     VariantOperator(const SurfaceGrid &grid, const bool coupling)
       : grid(grid)
-      , matrix(grid, shear_modulus, poisson_ratio, InfluenceComponents::all, true)
+      , matrix(grid, SurfacePair{shear_modulus, poisson_ratio}, InfluenceComponents::all, true)
       , coupling(coupling)
       , areas(grid.n_cells())
     {
@@ -252,7 +252,7 @@ namespace
     for (unsigned int k = 0; k < grid.n_cells(); ++k)
       points.push_back(grid.centre(k));
     const auto        constraint = make_contact_constraint(points, stamp, depth, Condition::linearized);
-    HalfSpaceOperator body(grid, shear_modulus, poisson_ratio, constraint, 1, true);
+    HalfSpaceOperator body(grid, SurfacePair{shear_modulus, poisson_ratio}, constraint, 1, true);
     const Vector<double> pressure = solve(body, constraint.gap, Vector<double>());
     double               force    = 0;
     for (unsigned int k = 0; k < grid.n_cells(); ++k)

@@ -1,7 +1,6 @@
 #include <dualcontact/app/contact_solve.h>
 #include <dualcontact/iteration/driver.h>
 #include <dualcontact/iteration/spectrum.h>
-#include <dualcontact/loading/free_rolling.h>
 
 #include <algorithm>
 #include <cmath>
@@ -60,7 +59,8 @@ namespace dualcontact
           if (!resumed || resumed->stage == SolveStage::normal)
             {
               if (scene.loading.mode == LoadingMode::force)
-                solve_for_force();
+                outcome.result = hold_force(resumed ? resumed->depth : scene.loading.depth,
+                                            resumed ? resumed->load_steps : 1, false);
               else
                 outcome.result = solve_at_depth(outcome.depth, resumed ? resumed->load_steps : 1).iteration;
             }
@@ -156,20 +156,30 @@ namespace dualcontact
                       r};
   }
 
-  void ContactSolve::solve_for_force()
+  IterationResult ContactSolve::hold_force(const double initial_depth, const unsigned int first_load_step,
+                                           const bool near_target)
   {
     const auto &loading = scene.loading;
     const auto  control = find_depth_for_force(
-      loading.force, loading.force_tolerance, loading.max_load_steps,
-      resumed ? resumed->depth : loading.depth,
+      loading.force, loading.force_tolerance, first_load_step - 1 + loading.max_load_steps, initial_depth,
       [this](const double d, const unsigned int step) { return solve_at_depth(d, step); },
-      resumed ? resumed->load_steps : 1);
-    outcome.result = control.last;
-    if (outcome.result.converged && !control.converged)
+      first_load_step, near_target);
+    IterationResult result = control.last;
+    if (result.converged && !control.converged)
       {
-        outcome.result.converged   = false;
-        outcome.result.stop_reason = "load step cap: the force did not reach its target";
+        result.converged   = false;
+        result.stop_reason = "load step cap: the force did not reach its target";
       }
+    return result;
+  }
+
+  // Under force control the depth follows every tangential and rolling step:
+  // unless nu = 0.5 the tangential traction moves the normal force.
+  IterationResult ContactSolve::solve_stage_step()
+  {
+    if (scene.loading.mode == LoadingMode::force)
+      return hold_force(outcome.depth, outcome.load_steps + 1, true);
+    return solve_at_depth(outcome.depth, outcome.load_steps + 1).iteration;
   }
 
   // The gap is not moved with the stamp (a small shift, as in Cattaneo-Mindlin).
@@ -188,7 +198,7 @@ namespace dualcontact
         if (auto stored = resumed_target(SolveStage::tangential, s))
           {
             form->set_tangential_target(*stored);
-            outcome.result = solve_at_depth(outcome.depth, outcome.load_steps + 1).iteration;
+            outcome.result = solve_stage_step();
             continue;
           }
         SurfaceField target = form->state().displacement;
@@ -199,110 +209,8 @@ namespace dualcontact
               target(k, j) += increment * frame[j];
           }
         form->set_tangential_target(target);
-        outcome.result = solve_at_depth(outcome.depth, outcome.load_steps + 1).iteration;
+        outcome.result = solve_stage_step();
       }
-  }
-
-  double ContactSolve::longitudinal_force() const
-  {
-    return tangential_force(form->state().traction, constraint, engine.body().point_areas(),
-                            engine.symmetry_factor())[0];
-  }
-
-  void ContactSolve::roll()
-  {
-    const RollingParameters &parameters = scene.loading.rolling;
-    rolling.emplace(parameters, engine.rolling_path(), stamp, scene.stamp.radius, outcome.depth);
-    stage = SolveStage::rolling;
-    const bool resuming = resumed && resumed->stage == SolveStage::rolling;
-    if (parameters.mode != RollingMode::free)
-      {
-        march_to_steady_state();
-        outcome.longitudinal_creepage = rolling->longitudinal_creepage();
-        return;
-      }
-    // The first secant step from Kalker's linear slope, dF_x/dxi = -G_c c^2 C11
-    // with G_c = 2 G and C11 ~ 4 (c^2 the contact area over pi).
-    double area = 0;
-    for (unsigned int k = 0; k < form->n_points(); ++k)
-      area += form->state().sets.in_contact(k) ? engine.body().point_areas()[k] : 0.;
-    const double slope = -2 * scene.material.shear_modulus * (area / M_PI) * 4.;
-    const double f_P   = scene.contact.law->friction_coefficient() *
-                       total_normal_force(form->state().traction, constraint,
-                                          engine.body().point_areas(), engine.symmetry_factor());
-    const auto found = find_free_rolling_creepage(
-      resuming ? resumed->creepage : parameters.longitudinal_creepage, slope, parameters.free_force_tolerance * f_P,
-      parameters.max_creepage_updates, [this](const double xi) -> std::optional<double> {
-        rolling->set_longitudinal_creepage(xi);
-        if (!march_to_steady_state())
-          return {};
-        if (root)
-          std::cout << "  free rolling: creepage " << std::setprecision(6) << xi << ", F_x "
-                    << longitudinal_force() << std::endl;
-        return longitudinal_force();
-      });
-    outcome.creepage_updates      = found.updates;
-    outcome.longitudinal_creepage = found.creepage;
-    if (outcome.result.converged && !found.converged)
-      {
-        outcome.result.converged   = false;
-        outcome.result.stop_reason = "free rolling: F_x did not vanish within the creepage updates";
-      }
-  }
-
-  bool ContactSolve::march_to_steady_state()
-  {
-    const RollingParameters &parameters = scene.loading.rolling;
-    if (parameters.method == RollingMethod::direct)
-      {
-        form->set_target_rule(
-          [this](const SurfaceState &state) { return rolling->target(state, constraint); });
-        outcome.result = solve_at_depth(outcome.depth, outcome.load_steps + 1).iteration;
-        return outcome.result.converged;
-      }
-    // Resumed within a march: from its step, with its target (once; free
-    // rolling's later creepages march from step 1).
-    unsigned int                first = 1;
-    std::optional<SurfaceField> stored;
-    if (resumed && resumed->stage == SolveStage::rolling && resumed->stage_step > 0)
-      {
-        first                = resumed->stage_step;
-        stored               = resumed_target(SolveStage::rolling, first);
-        resumed->stage_step  = 0;
-      }
-    for (unsigned int step = first; step <= parameters.max_steps; ++step)
-      {
-        stage_step                         = step;
-        const bool         from_checkpoint = step == first && stored;
-        const SurfaceField before          = form->state().traction;
-        form->set_tangential_target(from_checkpoint ? *stored : rolling->target(form->state(), constraint));
-        outcome.result = solve_at_depth(outcome.depth, outcome.load_steps + 1).iteration;
-        ++outcome.rolling_steps;
-        if (!outcome.result.converged)
-          return false;
-        if (from_checkpoint) // the step before the checkpoint is not known: no steadiness test
-          continue;
-        const SurfaceField &after = form->state().traction;
-        double              change = 0, peak = 0;
-        for (unsigned int i = 0; i < after.values().size(); ++i)
-          change = std::max(change, std::abs(after.values()[i] - before.values()[i]));
-        for (unsigned int k = 0; k < after.n_points(); ++k)
-          peak = std::max(peak, -after(k, 0));
-        const double relative = peak > 0 ? change / peak : 0.;
-        if (root)
-          {
-            std::ostringstream line;
-            line << std::setprecision(3) << "rolling step " << step << ": traction change "
-                 << relative << " of the peak pressure (steady below "
-                 << parameters.steady_tolerance << ")";
-            progress.note(line.str());
-          }
-        if (relative < parameters.steady_tolerance)
-          return true;
-      }
-    outcome.result.converged   = false;
-    outcome.result.stop_reason = "rolling step cap: no steady state reached";
-    return false;
   }
 
   void ContactSolve::observe(const IterationRecord &rec, const SurfaceState &state)

@@ -263,8 +263,10 @@ namespace dualcontact
       out << "  depth found " << format_number(solve.outcome.depth) << " after "
           << solve.outcome.load_steps << " load steps\n";
     out << "  " << (result.converged ? "converged" : "NOT converged") << " after "
-        << solve.outcome.iterations << " iterations (" << result.stop_reason << "), step rho = "
-        << format_number(solve.outcome.step, 4) << "\n";
+        << solve.outcome.iterations << " iterations (" << result.stop_reason << ")";
+    if (solve.outcome.step > 0) // the schemes without a step (CG, active set) have none to show
+      out << ", step rho = " << format_number(solve.outcome.step, 4);
+    out << "\n";
     for (const auto &line : lines)
       out << "  " << line << "\n";
     std::cout.flush();

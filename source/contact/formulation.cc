@@ -13,9 +13,15 @@ namespace dualcontact
     , tangential_target(gap.size(), law.n_components())
   {}
 
-  void Formulation::classify(const std::vector<bool> &in_contact)
+  void Formulation::classify(const std::vector<bool> &in_contact, const SurfaceField &r)
   {
-    current.sets = law.classify(current, in_contact);
+    SurfaceField trial;
+    if (step > 0 && law.n_components() > 1 && r.n_points() == current.traction.n_points())
+      {
+        trial = current.traction;
+        trial.values().add(-step, r.values());
+      }
+    current.sets = law.classify(current, trial, in_contact);
   }
 
   namespace
@@ -49,7 +55,7 @@ namespace dualcontact
             for (unsigned int j = 1; j < p.n_components(); ++j)
               r(k, j) -= tangential_target(k, j);
           }
-        classify_by_pressure(p);
+        classify_by_pressure(p, r);
       }
 
       void accept_residual(const SurfaceField &p, const SurfaceField &r) override
@@ -64,7 +70,7 @@ namespace dualcontact
             for (unsigned int j = 1; j < p.n_components(); ++j)
               current.displacement(k, j) += tangential_target(k, j);
           }
-        classify_by_pressure(p);
+        classify_by_pressure(p, r);
       }
 
       void apply_linear(const SurfaceField &v, SurfaceField &out) override
@@ -101,12 +107,12 @@ namespace dualcontact
       const Vector<double> &normal_bound() const override { return zero; }
 
       /** In contact where the normal traction is compressive. */
-      void classify_by_pressure(const SurfaceField &p)
+      void classify_by_pressure(const SurfaceField &p, const SurfaceField &r)
       {
         std::vector<bool> in_contact(n_points());
         for (unsigned int k = 0; k < n_points(); ++k)
           in_contact[k] = p(k, 0) < 0;
-        classify(in_contact);
+        classify(in_contact, r);
       }
     };
 
@@ -142,7 +148,7 @@ namespace dualcontact
         std::vector<bool> in_contact(n_points());
         for (unsigned int k = 0; k < n_points(); ++k)
           in_contact[k] = w(k, 0) >= gap[k];
-        classify(in_contact);
+        classify(in_contact, SurfaceField()); // no friction on the dual form
       }
 
       void apply_linear(const SurfaceField &v, SurfaceField &out) override

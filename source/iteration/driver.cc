@@ -9,6 +9,7 @@ namespace dualcontact
                                 const EvaluationWanted  &wants_evaluation)
   {
     SurfaceField r;
+    form.set_step(rho); // the stick/slip decision asks where the next step goes
     scheme.start(x);
     if (scheme.first_iterate(form, x, r))
       form.accept_residual(x, r);

@@ -8,7 +8,7 @@ namespace dualcontact
   find_depth_for_force(const double target, const double tolerance,
                        const unsigned int max_steps, const double initial_depth,
                        const std::function<DepthSolve(double, unsigned int)> &solve,
-                       const unsigned int first_step)
+                       const unsigned int first_step, const bool near_target)
   {
     ForceControlResult result;
     const double       s_target = std::pow(target, 2. / 3.);
@@ -52,10 +52,14 @@ namespace dualcontact
 
         if (hi < 0)
           {
-            // No upper bracket yet: extrapolate the secant through (0, -s_target)
-            // with a margin, at least doubling.
+            // No upper bracket yet: extrapolate the secant through (0, -s_target),
+            // from afar with a margin and at least doubling, from near the
+            // target straight to where it points.
             const double slope = (s - (-s_target)) / depth;
-            depth = slope > 0 ? std::max(2 * depth, 1.2 * s_target / slope) : 2 * depth;
+            if (slope <= 0)
+              depth *= 2;
+            else
+              depth = near_target ? s_target / slope : std::max(2 * depth, 1.2 * s_target / slope);
           }
         else
           depth = lo - s_lo * (hi - lo) / (s_hi - s_lo);

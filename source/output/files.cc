@@ -167,9 +167,10 @@ namespace dualcontact
         out << columns[c].first << (c + 1 < columns.size() ? "," : "\n");
       const std::size_t rows = columns.empty() ? 0 : columns[0].second.size();
       out << std::setprecision(10);
+      // A signed zero would read as "-0": written as 0.
       for (std::size_t r = 0; r < rows; ++r)
         for (unsigned int c = 0; c < columns.size(); ++c)
-          out << columns[c].second[r] << (c + 1 < columns.size() ? "," : "\n");
+          out << (columns[c].second[r] == 0 ? 0. : columns[c].second[r]) << (c + 1 < columns.size() ? "," : "\n");
     });
   }
 

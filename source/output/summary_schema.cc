@@ -92,11 +92,12 @@ namespace dualcontact
       {"error_total_force", "reference", "[-]", "total_force / hertz_total_force - 1"},
       {"error_max_pressure", "reference", "[-]", "max_pressure / hertz_max_pressure - 1"},
       {"error_contact_radius", "reference", "[-]", "contact_radius / hertz_contact_radius - 1"},
-      {"cattaneo_mindlin_stick_radius", "reference", "[L]", "c = a (1 - Q/(f P))^(1/3) (plane strain: Cattaneo's strip, a (1 - Q/(f P))^(1/2))"},
+      {"cattaneo_mindlin_stick_radius", "reference", "[L]", "c = a (1 - Q/(f P))^(1/3) (plane strain: Cattaneo's strip, a (1 - Q/(f P))^(1/2)); not for 3d rolling, which has no closed form for it"},
       {"carter_creepage", "reference", "[-]", "plane-strain rolling with a creepage (not a turning ball): Carter's xi = -f (a - a') / R for the force found, a' = a (1 - |F_x|/(f P))^(1/2) (doc/rolling.md)"},
-      {"kalker_linear_force_x", "reference", "[S L^2]", "Kalker's linear theory: -2 G c^2 C11 xi, with c^2 = contact_area / pi (doc/rolling.md)"},
-      {"kalker_linear_force_y", "reference", "[S L^2]", "Kalker's linear theory: -2 G c^2 C22 eta + 2 G c^3 C23 phi (the spin's sign: doc/conventions.md)"},
-      {"kalker_c11", "reference", "[-]", "Kalker's C11 at the scene's nu"},
+      {"closed_form_applies", "reference", "bool", "rolling: whether Kalker's linear theory (Carter's in plane strain) holds for this run: nu = 0.5 (no normal-tangential coupling), and for Kalker's |F_x| <= 0.1 f P; the screen says why not"},
+      {"kalker_linear_force_x", "reference", "[S L^2]", "Kalker's linear theory: -G* c^2 C11 xi, with c^2 = contact_area / pi and G* Kalker's combined shear modulus, 2 G for a rigid stamp (doc/rolling.md)"},
+      {"kalker_linear_force_y", "reference", "[S L^2]", "Kalker's linear theory: -G* c^2 C22 eta + G* c^3 C23 phi (the spin's sign: doc/conventions.md)"},
+      {"kalker_c11", "reference", "[-]", "Kalker's C11 at the scene's nu (the combined nu with an elastic stamp)"},
       {"kalker_c22", "reference", "[-]", "Kalker's C22 at the scene's nu"},
       {"kalker_c23", "reference", "[-]", "Kalker's C23 (spin) at the scene's nu"},
 
@@ -136,7 +137,7 @@ namespace dualcontact
   {
     static const std::vector<std::pair<std::string, std::string>> codes = {
       {"contact_at_grid_edge", "the contact reaches the edge of the half-space grid: the answer is cut"},
-      {"contact_at_surface_edge", "the contact reaches the edge of the FEM candidate surface S_c: the answer is cut"},
+      {"contact_at_surface_edge", "the contact reaches the edge of the FEM candidate surface S_c: the answer is cut (not where the stamp's own face ends first, as at a flat punch's rim)"},
       {"contact_below_resolution", "the stamp presses in, but no surface point is in contact: the contact is smaller than the cells"},
       {"coarse_contact", "the contact covers so few points (a radius under two cells) that its error is large"},
       {"locking_risk", "degree-1 elements near nu = 0.5 lock: the force comes out too high"},

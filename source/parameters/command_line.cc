@@ -49,16 +49,19 @@ namespace dualcontact
   {
     /**
      * The format after --print-parameters at argv[i] (prm by default),
-     * moving @p i past it: a bare word is a format (a scene file has a '.'
-     * or a '/'), and one that is neither prm nor json is refused.
+     * moving @p i past it: "prm" and "json" are formats even where a folder
+     * of that name exists (the project's own prm/); another bare word is a
+     * format too unless it names a file (a scene file has a '.' or a '/'),
+     * and one that is neither prm nor json is refused.
      */
     std::string print_format(int &i, const int argc, char **argv)
     {
-      const std::string word = i + 1 < argc ? argv[i + 1] : "";
-      if (word.empty() || word[0] == '-' || word.find_first_of("./") != std::string::npos ||
-          std::filesystem::exists(word))
+      const std::string word   = i + 1 < argc ? argv[i + 1] : "";
+      const bool        format = word == "prm" || word == "json";
+      if (!format && (word.empty() || word[0] == '-' || word.find_first_of("./") != std::string::npos ||
+                      std::filesystem::exists(word)))
         return "prm";
-      if (word != "prm" && word != "json")
+      if (!format)
         throw InputError("command line: --print-parameters '" + word + "': unknown format (prm or json)");
       ++i;
       return word;

@@ -68,9 +68,16 @@ namespace dualcontact
             "kinematic rolling turns a ball: it needs Stamp/Shape = sphere or paraboloid");
 
     if (finite_body)
-      // Q1/Q2 displacement elements lock as nu -> 0.5 (doc/theory.md).
-      require(material.poisson_ratio < 0.5, locate, "Material/Poisson ratio",
-              "must be < 0.5 for a finite-element body (incompressible "
-              "material needs a mixed formulation)");
+      {
+        // Q1/Q2 displacement elements lock as nu -> 0.5 (doc/theory.md).
+        require(material.poisson_ratio < 0.5, locate, "Material/Poisson ratio",
+                "must be < 0.5 for a finite-element body (incompressible "
+                "material needs a mixed formulation)");
+        require(!material.elastic_stamp(), locate, "Material/Stamp/Model",
+                "an elastic stamp needs the half-space engine (Body/Model = half-space): a "
+                "finite body meets a rigid stamp");
+        require(material.coupled, locate, "Material/Normal-tangential coupling",
+                "must be full for a finite-element body: its coupling is its own");
+      }
   }
 } // namespace dualcontact

@@ -11,8 +11,7 @@ namespace dualcontact
       std::vector<std::string> execute(const RunContext &context, Summary &summary) override
       {
         std::vector<std::string> lines;
-        const double             E_star = ClosedForms::contact_modulus(
-          context.scene.material.shear_modulus, context.scene.material.poisson_ratio);
+        const double             E_star = context.scene.material.contact_modulus();
         const double punch = context.stamp.closed_form_force(context.outcome.depth, E_star);
         if (punch >= 0)
           summary.add("closed_form_total_force", punch);

@@ -10,7 +10,8 @@ namespace dualcontact
   {
     /**
      * With a friction law: the tangential force, the stick and slip areas,
-     * and beside them Cattaneo-Mindlin's stick radius c = a (1 - Q/(fP))^(1/3)
+     * and beside them (but for 3d rolling, which has no closed form for
+     * it) Cattaneo-Mindlin's stick radius c = a (1 - Q/(fP))^(1/3)
      * for the contact radius a and force ratio found (exact where the
      * normal-tangential coupling vanishes, nu = 0.5). In plane strain the
      * areas are lengths per unit thickness, the stick zone a strip of
@@ -51,7 +52,10 @@ namespace dualcontact
         summary.add("stick_area", stick);
         summary.add("slip_area", slip);
         summary.add("stick_radius", c);
-        summary.add("cattaneo_mindlin_stick_radius", c_cm);
+        // Mindlin's stick circle is the static shift's; 3d rolling has no closed form for it.
+        const bool rolls_3d = !strip && context.scene.loading.rolling.rolls();
+        if (!rolls_3d)
+          summary.add("cattaneo_mindlin_stick_radius", c_cm);
         if (!context.outcome.failure.empty() || P == 0)
           return {};
         std::ostringstream q, areas_line, radius;
@@ -60,10 +64,11 @@ namespace dualcontact
         areas_line << "stick area     " << std::setw(12) << format_number(stick) << "   slip area "
                    << format_number(slip);
         radius << (strip ? "stick half-width " : "stick radius   ") << std::setw(strip ? 10 : 12)
-               << format_number(c)
-               << (!strip ? "   Cattaneo-Mindlin " :
-                   context.scene.loading.rolling.rolls() ? "   Carter " : "   Cattaneo ")
-               << format_number(c_cm);
+               << format_number(c);
+        if (!rolls_3d)
+          radius << (!strip ? "   Cattaneo-Mindlin " :
+                     context.scene.loading.rolling.rolls() ? "   Carter " : "   Cattaneo ")
+                 << format_number(c_cm);
         return {q.str(), areas_line.str(), radius.str()};
       }
     };

@@ -46,8 +46,7 @@ namespace dualcontact
       return {};
     const auto  &scene  = context.scene;
     const double R      = 1. / curvature;
-    const double E_star = ClosedForms::contact_modulus(scene.material.shear_modulus,
-                                                       scene.material.poisson_ratio);
+    const double E_star = scene.material.contact_modulus();
     if (scene.loading.mode == LoadingMode::force)
       return ClosedForms::hertz_from_force(R, scene.loading.force, E_star);
     return ClosedForms::hertz_from_depth(R, context.outcome.depth, E_star);

@@ -17,8 +17,7 @@ namespace dualcontact
         Columns columns = context.engine.profile(context.state, context.constraint);
         if (const auto hertz = hertz_reference(context))
           {
-            const double E_star = ClosedForms::contact_modulus(
-              context.scene.material.shear_modulus, context.scene.material.poisson_ratio);
+            const double E_star = context.scene.material.contact_modulus();
             std::vector<double> hp, hu;
             for (const double xi : columns[0].second)
               {

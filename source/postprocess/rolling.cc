@@ -59,31 +59,40 @@ namespace dualcontact
       /**
        * In plane strain Carter's creepage for the force found (a cylinder's
        * strip, doc/theory.md section 4), else Kalker's linear theory for a
-       * circular contact of the area found; returns the screen line.
+       * circular contact of the area found; returns the screen line. Both
+       * hold where the normal and tangential problems do not couple (nu =
+       * 0.5 for a rigid stamp), Kalker's also only while the slip zone is
+       * small; elsewhere the line says why there is no reference.
        */
       static std::string add_closed_forms(const RunContext &context, Summary &summary)
       {
-        const RollingParameters &rolling = context.scene.loading.rolling;
-        const double             f       = context.scene.contact.law->friction_coefficient();
+        const RollingParameters  &rolling  = context.scene.loading.rolling;
+        const MaterialParameters &material = context.scene.material;
+        const double              f        = context.scene.contact.law->friction_coefficient();
         const double             P       = summary.number("total_force");
         const double             Fx      = summary.number("tangential_force_x");
         const double             xi      = context.outcome.longitudinal_creepage;
+        const double             ratio   = f * P > 0 ? std::abs(Fx) / (f * P) : 0.;
+        const bool               coupled = material.couples();
         std::ostringstream       line;
         if (context.engine.plane_strain())
           {
             const double a = summary.number("contact_radius"), R = context.scene.stamp.radius;
-            const double ratio  = f * P > 0 ? std::min(std::abs(Fx) / (f * P), 1.) : 0.;
-            const double carter = (Fx > 0 ? -1. : 1.) * f * a * (1 - std::sqrt(1 - ratio)) / R;
+            const double carter = (Fx > 0 ? -1. : 1.) * f * a * (1 - std::sqrt(1 - std::min(ratio, 1.))) / R;
             // A turning ball's slip is no creepage: Carter's would mean nothing.
             if (rolling.mode != RollingMode::kinematic)
               summary.add("carter_creepage", carter);
-            line << "Carter         creepage " << format_number(carter)
-                 << " for this F_x (stick strip at the leading edge, nu = 0.5 exact)";
+            summary.add("closed_form_applies", !coupled);
+            if (coupled)
+              line << "Carter         no reference: " << coupling_reason(material);
+            else
+              line << "Carter         creepage " << format_number(carter)
+                   << " for this F_x (stick strip at the leading edge)";
             return line.str();
           }
         const double area   = summary.number("stick_area") + summary.number("slip_area");
-        const auto   kalker = ClosedForms::kalker_circular(context.scene.material.poisson_ratio);
-        const double scale  = 2 * context.scene.material.shear_modulus * area / M_PI; // G_c c^2
+        const auto   kalker = ClosedForms::kalker_circular(material.combined_poisson_ratio());
+        const double scale  = material.combined_shear_modulus() * area / M_PI; // G c^2, Kalker's combined G
         // c = (area / pi)^(1/2), the radius of the circle of the area found.
         // The spin term's sign is Kalker's reversed: his material flows along
         // -x, ours along +x1, and the spin's slip phi x1 is odd in x1
@@ -92,16 +101,42 @@ namespace dualcontact
         const double linear_x = -scale * kalker.c11 * xi;
         const double linear_y = -scale * (kalker.c22 * rolling.lateral_creepage -
                                           c * kalker.c23 * rolling.spin_creepage);
+        // The linear theory is the limit of vanishing slip: within a few per
+        // cent while |F_x| <= 0.1 f P (Vermeulen-Johnson's saturation curve).
+        const bool small_slip = ratio <= 0.1;
         summary.add("kalker_linear_force_x", linear_x);
         summary.add("kalker_linear_force_y", linear_y);
         summary.add("kalker_c11", kalker.c11);
         summary.add("kalker_c22", kalker.c22);
         summary.add("kalker_c23", kalker.c23);
-        line << "Kalker linear  F_x " << format_number(linear_x);
-        if (rolling.lateral_creepage != 0 || rolling.spin_creepage != 0)
-          line << ", F_y " << format_number(linear_y);
-        line << " (small creepage, nu = 0.5 exact)";
+        summary.add("closed_form_applies", !coupled && small_slip);
+        if (coupled)
+          line << "Kalker linear  no reference: " << coupling_reason(material);
+        else if (!small_slip)
+          line << "Kalker linear  no reference: it holds for small creepage, |F_x| <= 0.1 f P, and here "
+                  "|F_x|/(f P) = "
+               << format_number(ratio, 3);
+        else
+          {
+            line << "Kalker linear  F_x " << format_number(linear_x);
+            if (rolling.lateral_creepage != 0 || rolling.spin_creepage != 0)
+              line << ", F_y " << format_number(linear_y);
+            line << " (small creepage)";
+          }
         return line.str();
+      }
+
+      static std::string coupling_reason(const MaterialParameters &material)
+      {
+        std::ostringstream s;
+        s << "it assumes uncoupled normal and tangential problems, and ";
+        if (material.elastic_stamp())
+          s << "the two bodies' (1 - 2 nu)/G differ, so they couple (it holds for quasi-identical "
+               "bodies, or with Material/Normal-tangential coupling = none)";
+        else
+          s << "at nu = " << material.poisson_ratio
+            << " the factor 1 - 2 nu couples them for a rigid stamp (it holds at nu = 0.5)";
+        return s.str();
       }
 
       static void write_points(const RunContext &context)

@@ -12,8 +12,9 @@ namespace dualcontact
       explicit FlatPunch(const double radius) : a(radius) {}
       double height(const Point<2> &p) const override
       {
-        return p.norm() <= a ? 0. : 1e3 * a; // a wall: out of reach
+        return reaches(p) ? 0. : 1e3 * a; // a wall: out of reach
       }
+      bool         reaches(const Point<2> &p) const override { return p.norm() <= a; }
       Tensor<1, 2> height_gradient(const Point<2> &) const override { return Tensor<1, 2>(); }
       double       closed_form_force(const double depth, const double contact_modulus) const override
       {

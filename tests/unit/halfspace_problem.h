@@ -54,7 +54,7 @@ namespace test
       for (unsigned k = 0; k < grid.n_cells(); ++k)
         points.push_back(grid.centre(k));
       constraint = make_contact_constraint(points, *stamp, depth, condition);
-      body = std::make_unique<HalfSpaceOperator>(grid, shear_modulus, poisson_ratio, constraint, 1,
+      body = std::make_unique<HalfSpaceOperator>(grid, SurfacePair{shear_modulus, poisson_ratio}, constraint, 1,
                                                  use_fft);
     }
 

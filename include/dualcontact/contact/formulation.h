@@ -119,6 +119,14 @@ namespace dualcontact
     /** @brief False when a target rule makes the residual's linear part unsymmetric. */
     bool symmetric() const { return !target_rule; }
 
+    /**
+     * @brief The step rho of the projected iteration, for the stick/slip
+     * decision: a point in contact slips where the next projected step,
+     * from t - rho r, would leave the friction disc (0, no step: where its
+     * traction is on the disc's edge).
+     */
+    void set_step(const double rho) { step = rho; }
+
     const SurfaceState &state() const { return current; }
     /** @brief The points' areas: the surface operators are self-adjoint in sum_k A_k a_k b_k. */
     const Vector<double> &point_areas() const { return surface.point_areas(); }
@@ -136,8 +144,10 @@ namespace dualcontact
 
     /** @brief What the normal component of x may not exceed. */
     virtual const Vector<double> &normal_bound() const = 0;
-    /** @brief state().sets from the points this form finds in contact. */
-    void classify(const std::vector<bool> &in_contact);
+    double            step = 0;
+
+    /** @brief state().sets from the points this form finds in contact and the residual @p r. */
+    void classify(const std::vector<bool> &in_contact, const SurfaceField &r);
   };
 
   /** @brief The form @p algorithm names, on @p body under @p law. */

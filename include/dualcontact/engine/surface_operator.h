@@ -19,6 +19,7 @@
 
 #include <dualcontact/contact/surface_field.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -76,13 +77,20 @@ namespace dualcontact
     virtual const Vector<double> &point_areas() const = 0;
 
     /**
-     * @brief The pressure as a field's values at the points, from the
-     * iteration's nodal pressures (nodal force / area). The same wherever a
-     * nodal force is a pressure times an area; not on quadratic triangles,
-     * whose vertex forces are near zero under any pressure (the FEM body
-     * solves with its consistent surface mass there).
+     * @brief The contact pressure as a field's values at the points (signed:
+     * <= 0, compressive), from the iteration's nodal pressures (nodal force
+     * / area): those, with a tension left by the tolerance read as 0,
+     * wherever a nodal force is a pressure times an area; not on quadratic
+     * triangles, whose vertex forces are near zero under any pressure (the
+     * FEM body solves with its consistent surface mass there).
      */
-    virtual Vector<double> pointwise_pressure(const Vector<double> &nodal) const { return nodal; }
+    virtual Vector<double> pointwise_pressure(const Vector<double> &nodal) const
+    {
+      Vector<double> p(nodal);
+      for (auto &v : p)
+        v = std::min(v, 0.);
+      return p;
+    }
 
     /**
      * @brief What the next maps are for: an iterate's evaluation, or the

@@ -35,11 +35,14 @@ namespace dualcontact
    * @p tolerance. @p solve is called with increasing load-step numbers and
    * stops the search when its inner iteration does not converge. The steps
    * are numbered from @p first_step (a resumed search goes on counting) up to
-   * @p max_steps.
+   * @p max_steps. With @p near_target the initial depth is the answer of a
+   * nearby problem (the force before a tangential or rolling step moved
+   * it): the first secant is taken as it is, without the margin that
+   * brackets a search from afar.
    */
   ForceControlResult
   find_depth_for_force(double target_force, double tolerance, unsigned int max_steps,
                        double initial_depth,
                        const std::function<DepthSolve(double depth, unsigned int step)> &solve,
-                       unsigned int first_step = 1);
+                       unsigned int first_step = 1, bool near_target = false);
 } // namespace dualcontact

@@ -46,6 +46,14 @@ namespace dualcontact
     /** @brief f(x, y) >= 0; a large finite value where the stamp cannot reach. */
     virtual double height(const Point<2> &p) const = 0;
 
+    /**
+     * @brief Whether the stamp's face lies above @p p: false beyond a flat
+     * punch's edge, where height() is the large value of its side wall.
+     * Contact that ends there ends with the stamp, not with the modelled
+     * surface.
+     */
+    virtual bool reaches(const Point<2> & /*p*/) const { return true; }
+
     /** @brief grad f. */
     virtual Tensor<1, 2> height_gradient(const Point<2> &p) const = 0;
 

@@ -13,7 +13,8 @@ namespace dualcontact
      * (1.3) for the normal component and (4.5) for the tangential ones: a
      * tangential traction inside the disc stays, one outside is brought back
      * to the disc's edge along its own direction. A point in contact whose
-     * tangential traction is on the edge slips; one inside sticks.
+     * tangential traction is on the edge, or would be put there by the next
+     * projected step, slips; one inside sticks.
      */
     class Coulomb : public ContactLaw
     {
@@ -53,9 +54,11 @@ namespace dualcontact
           }
       }
 
-      ContactSets classify(const SurfaceState &state, const std::vector<bool> &in_contact) const override
+      ContactSets classify(const SurfaceState &state, const SurfaceField &trial,
+                           const std::vector<bool> &in_contact) const override
       {
         const SurfaceField &t = state.traction;
+        const bool          by_trial = trial.n_points() == t.n_points();
         ContactSets         sets(t.n_points());
         for (unsigned int k = 0; k < in_contact.size(); ++k)
           {
@@ -64,9 +67,13 @@ namespace dualcontact
                 sets.separated.add_index(k);
                 continue;
               }
-            // On the disc's edge to rounding: the projection put it there.
-            const double radius = f * std::abs(t(k, 0));
-            const bool   slips  = std::hypot(t(k, 1), t(k, 2)) >= (1 - 1e-9) * radius;
+            // On the disc's edge to rounding (the projection put it there),
+            // or pushed off the disc by the next step: a converged iterate
+            // may sit a tolerance inside the edge where it slips, but its
+            // slip then points out of the disc.
+            const double radius = (1 - 1e-9) * f * std::abs(t(k, 0));
+            const bool   slips  = std::hypot(t(k, 1), t(k, 2)) >= radius ||
+                               (by_trial && std::hypot(trial(k, 1), trial(k, 2)) >= radius);
             (slips ? sets.slip : sets.stick).add_index(k);
           }
         for (auto *set : {&sets.separated, &sets.stick, &sets.slip})

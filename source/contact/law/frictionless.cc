@@ -21,7 +21,7 @@ namespace dualcontact
           x(k, 0) = std::min(x(k, 0), bound[k]);
       }
 
-      ContactSets classify(const SurfaceState &state,
+      ContactSets classify(const SurfaceState &state, const SurfaceField &,
                            const std::vector<bool> &in_contact) const override
       {
         ContactSets sets(state.traction.n_points());

@@ -294,7 +294,8 @@ namespace dualcontact
   }
 
   template <int dim>
-  void ContactSurface<dim>::restrict_to(const std::vector<unsigned int> &keep)
+  void ContactSurface<dim>::restrict_to(const std::vector<unsigned int> &keep,
+                                        const std::vector<bool>         &beyond_stamp)
   {
     std::map<unsigned int, unsigned int> new_index;
     for (unsigned k = 0; k < keep.size(); ++k)
@@ -316,7 +317,7 @@ namespace dualcontact
     for (const unsigned k : owned)
       if (new_index.count(k))
         kept_owned.push_back(new_index[k]);
-    // A kept node beside one left out is on the new rim.
+    // A kept node beside one left out is on the new rim, unless the stamp ends before that one.
     std::vector<std::vector<unsigned int>> kept_neighbours(keep.size());
     std::vector<bool>                      kept_rim(keep.size());
     for (unsigned k = 0; k < keep.size(); ++k)
@@ -325,7 +326,7 @@ namespace dualcontact
         for (const unsigned j : neighbours[keep[k]])
           if (new_index.count(j))
             kept_neighbours[k].push_back(new_index[j]);
-          else
+          else if (!beyond_stamp[j])
             kept_rim[k] = true;
       }
     point_list = p, normal_list = n, area_list = a;

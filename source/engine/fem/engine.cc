@@ -35,7 +35,10 @@ namespace dualcontact
                 << " (Loading/Depth); a deeper stamp or a larger gap reaches it";
             throw entry_error(context.locate, "Body/Finite element/Contact zone gap", why.str());
           }
-        fem->restrict_contact_points(keep);
+        std::vector<bool> beyond_stamp;
+        for (const auto &p : fem->surface().points())
+          beyond_stamp.push_back(!stamp.reaches(Point<2>(p[0], p[1])));
+        fem->restrict_contact_points(keep, beyond_stamp);
         // Refuse a contact zone rolling cannot difference now, not after the normal solve.
         if (scene.loading.rolling.rolls())
           rolling_path();

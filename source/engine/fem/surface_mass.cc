@@ -4,6 +4,9 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace dualcontact
 {
   using namespace dealii;
@@ -64,6 +67,35 @@ namespace dualcontact
   {
     Vector<double> p(forces);
     solver.solve(p);
+    double scale = 0;
+    bool   admissible = true;
+    for (const double v : p)
+      scale = std::max(scale, std::abs(v)), admissible &= v <= 0;
+    if (admissible)
+      return p;
+    // Near a singular edge (a flat punch's rim) the consistent field
+    // overshoots into tension. The non-tensile field closest in L2(S_c)
+    // minimizes p.M p / 2 - p.f under p <= 0: projected Gauss-Seidel, which
+    // converges for any symmetric positive definite M, and fast for a mass
+    // matrix (its condition number does not grow with refinement).
+    for (auto &v : p)
+      v = std::min(v, 0.);
+    for (unsigned int sweep = 0; sweep < 10000; ++sweep)
+      {
+        double change = 0;
+        for (unsigned int i = 0; i < p.size(); ++i)
+          {
+            double r = forces[i];
+            for (auto e = matrix.begin(i); e != matrix.end(i); ++e)
+              if (e->column() != i)
+                r -= e->value() * p[e->column()];
+            const double next = std::min(r / matrix.diag_element(i), 0.);
+            change            = std::max(change, std::abs(next - p[i]));
+            p[i]              = next;
+          }
+        if (change <= 1e-13 * scale)
+          break;
+      }
     return p;
   }
 

@@ -44,13 +44,14 @@ namespace dualcontact
   }
 
   template <int dim>
-  void FemSurfaceOperator<dim>::restrict_contact_points(const std::vector<unsigned int> &keep)
+  void FemSurfaceOperator<dim>::restrict_contact_points(const std::vector<unsigned int> &keep,
+                                                        const std::vector<bool>         &beyond_stamp)
   {
     std::vector<Tensor<1, 3>> kept;
     for (const unsigned k : keep)
       kept.push_back(directions[k]);
     directions = kept;
-    contact_surface.restrict_to(keep);
+    contact_surface.restrict_to(keep, beyond_stamp);
     dual.reset(), primal.reset(), held.reset(), green.reset();
     if (space.simplex && space.fe.degree > 1)
       mass = std::make_unique<SurfaceMass<dim>>(space, contact_surface);
@@ -60,7 +61,7 @@ namespace dualcontact
   Vector<double> FemSurfaceOperator<dim>::pointwise_pressure(const Vector<double> &nodal) const
   {
     if (!mass)
-      return nodal;
+      return SurfaceOperator::pointwise_pressure(nodal);
     Vector<double> forces(nodal);
     forces.scale(point_areas());
     return mass->pressure_from_forces(forces);

@@ -62,8 +62,7 @@ namespace dualcontact
                     << " MB per rank" << std::endl;
         try
           {
-            op = std::make_unique<HalfSpaceOperator>(grid, scene.material.shear_modulus,
-                                                     scene.material.poisson_ratio, first,
+            op = std::make_unique<HalfSpaceOperator>(grid, scene.material.surface_pair(), first,
                                                      scene.contact.law->n_components(), use_fft,
                                                      scene.body.half_space.fft_planning,
                                                      scene.body.half_space.fft_threads);

@@ -75,15 +75,13 @@ namespace dualcontact
   };
 
   InfluenceOperator::InfluenceOperator(const SurfaceGrid &grid,
-                                       const double       shear_modulus,
-                                       const double       poisson_ratio,
+                                       const SurfacePair  &pair,
                                        const InfluenceComponents which,
                                        const bool         use_fft,
                                        const FftPlanning  planning,
                                        const unsigned int fft_threads)
     : grid(grid)
-    , shear_modulus(shear_modulus)
-    , poisson_ratio(poisson_ratio)
+    , pair(pair)
   {
     if (which == InfluenceComponents::normal_only)
       components = {2};
@@ -105,8 +103,7 @@ namespace dualcontact
   {
     const dealii::Tensor<1, 2> d = grid.centre(field_cell) - grid.centre(source_cell);
     const double   a = 0.5 * grid.cell_size();
-    return HalfSpaceKernels::rectangle_load(alpha, beta, d[0], d[1], a, a,
-                                            shear_modulus, poisson_ratio);
+    return pair.rectangle_load(alpha, beta, d[0], d[1], a, a);
   }
 
   dealii::FullMatrix<double> InfluenceOperator::assemble_dense() const
@@ -195,9 +192,8 @@ namespace dualcontact
             for (int di = -int(m) + 1; di < int(m); ++di)
               {
                 const unsigned int row = (dj + n) % n, col = (di + n) % n;
-                fft->real_work[row * n + col] = HalfSpaceKernels::rectangle_load(
-                  axis(a), axis(b), di * h, dj * h, half, half, shear_modulus,
-                  poisson_ratio);
+                fft->real_work[row * n + col] =
+                  pair.rectangle_load(axis(a), axis(b), di * h, dj * h, half, half);
               }
           auto *s = checked(fftw_alloc_complex(fft->n_complex));
           fftw_execute_dft_r2c(fft->forward, fft->real_work, s);
@@ -246,8 +242,8 @@ namespace dualcontact
         std::fill(d.real_work, d.real_work + n * n, 0.);
         for (int dj = -int(m) + 1; dj < int(m); ++dj)
           for (int di = -int(m) + 1; di < int(m); ++di)
-            d.real_work[((dj + n) % n) * n + (di + n) % n] = HalfSpaceKernels::rectangle_load(
-              2, 2, di * h, dj * h, 0.5 * h, 0.5 * h, shear_modulus, poisson_ratio);
+            d.real_work[((dj + n) % n) * n + (di + n) % n] =
+              pair.rectangle_load(2, 2, di * h, dj * h, 0.5 * h, 0.5 * h);
         fftw_execute_dft_r2c(d.forward, d.real_work, d.spectrum);
       }
     double largest = 0;

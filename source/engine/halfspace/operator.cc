@@ -8,15 +8,14 @@
 
 namespace dualcontact
 {
-  HalfSpaceOperator::HalfSpaceOperator(const SurfaceGrid &grid, const double shear_modulus,
-                                       const double poisson_ratio,
+  HalfSpaceOperator::HalfSpaceOperator(const SurfaceGrid &grid, const SurfacePair &pair,
                                        const ContactConstraint &constraint,
                                        const unsigned int n_components, const bool use_fft,
                                        const FftPlanning planning, const unsigned int fft_threads)
     : grid(grid)
     , n_field_components(n_components)
     , matrix(std::make_unique<InfluenceOperator>(
-        grid, shear_modulus, poisson_ratio,
+        grid, pair,
         constraint.normal_only && n_components == 1 ? InfluenceComponents::normal_only :
                                                       InfluenceComponents::all,
         use_fft, planning, fft_threads))

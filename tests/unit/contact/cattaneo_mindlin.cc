@@ -38,7 +38,7 @@ namespace
     for (unsigned k = 0; k < grid.n_cells(); ++k)
       points.push_back(grid.centre(k));
     const auto        c = make_contact_constraint(points, *stamp, depth, Condition::normal_gap);
-    HalfSpaceOperator body(grid, G, nu, c, 3, true);
+    HalfSpaceOperator body(grid, SurfacePair{G, nu}, c, 3, true);
     auto              form   = make_formulation(Algorithm::primal, body, law, c.gap);
     auto              scheme = scheme_registry().create("first order");
     const double      rho    = 0.9 * stable_step_limit(*form);

@@ -2,7 +2,8 @@
 // leaves a traction inside the friction disc unchanged, brings one outside
 // back to the disc's edge along its own direction, and leaves nothing where
 // the normal traction is tensile; a point in contact on the disc's edge
-// slips, one inside sticks; f = 0 allows no tangential traction at all.
+// slips, one inside sticks unless the next projected step leaves the disc;
+// f = 0 allows no tangential traction at all.
 
 #include <dualcontact/contact/law/contact_law.h>
 
@@ -32,9 +33,23 @@ int main()
 
   SurfaceState state;
   state.traction         = x;
-  const ContactSets sets = law->classify(state, {true, true, true, false});
+  const ContactSets sets = law->classify(state, SurfaceField(), {true, true, true, false});
   CHECK(sets.slip.is_element(0) && sets.stick.is_element(1) && sets.slip.is_element(2));
   CHECK(sets.separated.is_element(3) && sets.n_in_contact() == 3);
+
+  // A converged iterate a tolerance inside the edge: it slips if the next
+  // step, from t - rho r, leaves the disc (its slip points outwards), and
+  // sticks if its slip is zero.
+  SurfaceState near;
+  near.traction.reinit(2, 3);
+  for (unsigned int k = 0; k < 2; ++k)
+    near.traction(k, 0) = -2, near.traction(k, 1) = 1 - 1e-7; // f |p| = 1
+  SurfaceField trial = near.traction;
+  trial(0, 1) += 0.01; // the step adds rho times the slip
+  const ContactSets by_trial = law->classify(near, trial, {true, true});
+  CHECK(by_trial.slip.is_element(0) && by_trial.stick.is_element(1));
+  const ContactSets by_edge = law->classify(near, SurfaceField(), {true, true});
+  CHECK(by_edge.stick.is_element(0) && by_edge.stick.is_element(1));
 
   const auto     frictionless = test::coulomb(0.);
   SurfaceField   y(1, 3);

@@ -28,7 +28,7 @@ int main()
 
   SurfaceState state;
   state.traction = x;
-  const ContactSets sets = law.classify(state, {true, false, false, true});
+  const ContactSets sets = law.classify(state, SurfaceField(), {true, false, false, true});
   CHECK(sets.n_in_contact() == 2);
   CHECK(sets.slip.is_element(0) && sets.slip.is_element(3));
   CHECK(sets.separated.is_element(1) && sets.separated.is_element(2));

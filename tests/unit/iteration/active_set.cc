@@ -37,7 +37,7 @@ namespace
   public:
     ErringLooseSolves(const SurfaceGrid &grid, const ContactConstraint &constraint,
                       const double error_fraction)
-      : HalfSpaceOperator(grid, 1., 0.3, constraint, 1, true)
+      : HalfSpaceOperator(grid, SurfacePair{1., 0.3}, constraint, 1, true)
       , error_fraction(error_fraction)
     {}
 

@@ -58,7 +58,7 @@ namespace
     const auto       r      = test::solve(*primal);
     CHECK(r.result.converged);
     const Vector<double>   &p = r.pressure;
-    const InfluenceOperator full(s.grid, 1., 0.3, InfluenceComponents::all, false);
+    const InfluenceOperator full(s.grid, SurfacePair{1., 0.3}, InfluenceComponents::all, false);
     const unsigned          n = s.grid.n_cells();
     Vector<double>          t(3 * n), u;
     for (unsigned k = 0; k < n; ++k)

@@ -36,8 +36,15 @@ namespace dualcontact
      */
     virtual void project(SurfaceField &x, const Vector<double> &normal_bound) const = 0;
 
-    /** @brief Status sets, given which points the formulation finds in contact. */
-    virtual ContactSets classify(const SurfaceState &state,
+    /**
+     * @brief Status sets, given which points the formulation finds in
+     * contact. @p trial is the traction the next projected step starts from,
+     * t - rho r (empty when the scheme takes no step): a law with friction
+     * lets a point slip where the trial leaves its disc, so that the
+     * decision carries the iteration's own tolerance, not a rounding band
+     * on the disc's edge.
+     */
+    virtual ContactSets classify(const SurfaceState &state, const SurfaceField &trial,
                                  const std::vector<bool> &in_contact) const = 0;
   };
 

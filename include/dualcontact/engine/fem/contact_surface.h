@@ -61,8 +61,13 @@ namespace dualcontact
     /** @brief The free nodes of S_c: those @p held (fixed, hanging) are left out. */
     ContactSurface(const FemDiscretization<dim> &space, const dealii::AffineConstraints<double> &held);
 
-    /** @brief Keep only the nodes @p keep (indices into the current list). */
-    void restrict_to(const std::vector<unsigned int> &keep);
+    /**
+     * @brief Keep only the nodes @p keep (indices into the current list). A
+     * kept node beside one left out becomes a rim node, unless the one left
+     * out is @p beyond_stamp (the stamp's face ends before it: no contact
+     * there is cut).
+     */
+    void restrict_to(const std::vector<unsigned int> &keep, const std::vector<bool> &beyond_stamp);
 
     unsigned int                         size() const { return point_list.size(); }
     const std::vector<dealii::Point<3>> &points() const { return point_list; }
@@ -74,7 +79,8 @@ namespace dualcontact
     /**
      * @brief Whether node @p k is on the rim of S_c: on the body's free or
      * fixed boundary too, next to a node held there, or next to a node
-     * restrict_to() left out. Contact there is cut by the end of S_c.
+     * restrict_to() left out within the stamp's reach. Contact there is cut
+     * by the end of S_c.
      * Symmetry planes are no rim: the body goes on beyond them.
      */
     bool on_rim(const unsigned int k) const { return rim[k]; }

@@ -23,7 +23,11 @@ namespace dualcontact
   public:
     SurfaceMass(const FemDiscretization<dim> &space, const ContactSurface<dim> &surface);
 
-    /** @brief The nodal values p of the field with M p = @p forces. */
+    /**
+     * @brief The nodal values p of the field with M p = @p forces (signed,
+     * negative in compression), or, where that field would be tensile
+     * somewhere, of the non-tensile field closest to it in L2(S_c).
+     */
     dealii::Vector<double> pressure_from_forces(const dealii::Vector<double> &forces) const;
 
   private:

@@ -43,7 +43,7 @@ namespace dualcontact
     const ContactSurface<dim> &surface() const { return contact_surface; }
 
     /** @brief Keep only the contact nodes @p keep (indices into the current list). */
-    void restrict_contact_points(const std::vector<unsigned int> &keep);
+    void restrict_contact_points(const std::vector<unsigned int> &keep, const std::vector<bool> &beyond_stamp);
 
     /** @brief The constraint directions c_k; the dual system is rebuilt if they change. */
     void set_directions(const std::vector<dealii::Tensor<1, 3>> &directions);

@@ -13,6 +13,7 @@
  */
 
 #include <dualcontact/engine/halfspace/surface_grid.h>
+#include <dualcontact/engine/halfspace/surface_pair.h>
 
 #include <deal.II/lac/full_matrix.h>
 
@@ -49,10 +50,10 @@ namespace dualcontact
      * @p use_fft selects the convolution path; otherwise a dense matrix of
      * (n_components N)^2 entries is stored. @p fft_threads: how many
      * threads each transform uses (FFTW's threads; 1 on an MPI run with a
-     * rank per core).
+     * rank per core). @p pair: the body and the stamp whose relative
+     * displacement [B] gives.
      */
-    InfluenceOperator(const SurfaceGrid &grid, double shear_modulus,
-                      double poisson_ratio, InfluenceComponents components,
+    InfluenceOperator(const SurfaceGrid &grid, const SurfacePair &pair, InfluenceComponents components,
                       bool use_fft, FftPlanning planning = FftPlanning::estimate,
                       unsigned int fft_threads = 1);
     ~InfluenceOperator();
@@ -107,8 +108,7 @@ namespace dualcontact
     struct InverseData;
 
     const SurfaceGrid          grid;
-    const double               shear_modulus;
-    const double               poisson_ratio;
+    const SurfacePair          pair;
     std::vector<unsigned int>  components;
     dealii::FullMatrix<double> dense;
     std::unique_ptr<FftData>   fft;

@@ -25,7 +25,7 @@ namespace dualcontact
      * @p constraint: c at every cell; @p n_components: how many the contact
      * law needs (1: normal only, 3: with the tangential ones).
      */
-    HalfSpaceOperator(const SurfaceGrid &grid, double shear_modulus, double poisson_ratio,
+    HalfSpaceOperator(const SurfaceGrid &grid, const SurfacePair &pair,
                       const ContactConstraint &constraint, unsigned int n_components, bool use_fft,
                       FftPlanning planning = FftPlanning::estimate, unsigned int fft_threads = 1);
 

@@ -108,7 +108,7 @@ namespace
     std::vector<unsigned> all(n);
     for (unsigned k = 0; k < n; ++k)
       all[k] = k;
-    body.restrict_contact_points(all);
+    body.restrict_contact_points(all, std::vector<bool>(all.size(), false));
     SurfaceField    p_field(n, 1), w_field, p2_field(n, 1);
     Vector<double> &p = p_field.values();
     for (unsigned k = 0; k < n; ++k)

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "../../check.h"
+#include "matrix_facts.h"
 
 using namespace dualcontact;
 
@@ -22,24 +23,10 @@ int main()
   for (const unsigned m : {4u, 7u})
     {
       const SurfaceGrid          grid(1.0, m);
-      const InfluenceOperator    b(grid, G, nu, InfluenceComponents::all, false);
-      dealii::FullMatrix<double> matrix = b.assemble_dense();
-      double                     asymmetry = 0, largest = 0;
-      for (unsigned i = 0; i < matrix.m(); ++i)
-        for (unsigned j = 0; j < matrix.n(); ++j)
-          {
-            asymmetry = std::max(asymmetry, std::abs(matrix(i, j) - matrix(j, i)));
-            largest   = std::max(largest, std::abs(matrix(i, j)));
-          }
-      CHECK(asymmetry <= 1e-14 * largest);
-
-      dealii::LAPACKFullMatrix<double> lapack(matrix.m());
-      lapack = matrix;
-      lapack.compute_eigenvalues();
-      double lambda_min = 1e300;
-      for (unsigned i = 0; i < matrix.m(); ++i)
-        lambda_min = std::min(lambda_min, lapack.eigenvalue(i).real());
-      CHECK(lambda_min > 0);
+      const InfluenceOperator    b(grid, SurfacePair{G, nu}, InfluenceComponents::all, false);
+      const dealii::FullMatrix<double> matrix = b.assemble_dense();
+      CHECK(test::relative_asymmetry(matrix) <= 1e-14);
+      CHECK(test::smallest_eigenvalue(matrix) > 0);
     }
 
   // FFT against dense, random tractions.
@@ -49,8 +36,8 @@ int main()
     for (const auto which : {InfluenceComponents::normal_only, InfluenceComponents::all})
       {
         const SurfaceGrid       grid(0.7, m);
-        const InfluenceOperator dense(grid, G, nu, which, false);
-        const InfluenceOperator fft(grid, G, nu, which, true);
+        const InfluenceOperator dense(grid, SurfacePair{G, nu}, which, false);
+        const InfluenceOperator fft(grid, SurfacePair{G, nu}, which, true);
         CHECK(fft.uses_fft() && !dense.uses_fft());
         Vector<double> t(dense.n_components() * grid.n_cells()), u1, u2;
         for (auto &v : t)
@@ -67,7 +54,7 @@ int main()
   for (const unsigned m : {8u, 16u, 32u})
     {
       const SurfaceGrid                grid(1.0, m);
-      const InfluenceOperator          b(grid, G, nu, InfluenceComponents::normal_only, false);
+      const InfluenceOperator          b(grid, SurfacePair{G, nu}, InfluenceComponents::normal_only, false);
       dealii::LAPACKFullMatrix<double> lapack(grid.n_cells());
       lapack = b.assemble_dense();
       lapack.compute_eigenvalues();

@@ -77,9 +77,9 @@ int main()
     {
       const SurfaceGrid       grid(1.0, m);
       const unsigned int      n = grid.n_cells();
-      const InfluenceOperator dense(grid, G, nu, InfluenceComponents::normal_only, false);
-      const InfluenceOperator fft(grid, G, nu, InfluenceComponents::normal_only, true);
-      const InfluenceOperator fft_all(grid, G, nu, InfluenceComponents::all, true);
+      const InfluenceOperator dense(grid, SurfacePair{G, nu}, InfluenceComponents::normal_only, false);
+      const InfluenceOperator fft(grid, SurfacePair{G, nu}, InfluenceComponents::normal_only, true);
+      const InfluenceOperator fft_all(grid, SurfacePair{G, nu}, InfluenceComponents::all, true);
       const auto              p = inverse_matrix(fft, n);
 
       // One operator, whichever path made it.

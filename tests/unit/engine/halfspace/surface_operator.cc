@@ -32,8 +32,8 @@ namespace
       }
     constraint.normal_only = !tilted;
     constraint.gap.reinit(n);
-    HalfSpaceOperator full(grid, 1., 0.3, constraint, 3, false);
-    HalfSpaceOperator normal(grid, 1., 0.3, constraint, 1, true);
+    HalfSpaceOperator full(grid, SurfacePair{1., 0.3}, constraint, 3, false);
+    HalfSpaceOperator normal(grid, SurfacePair{1., 0.3}, constraint, 1, true);
     CHECK(full.max_components() == 3);
 
     SurfaceField t(n, 3), s(n, 3), u, v;
@@ -47,7 +47,7 @@ namespace
     CHECK(dot(t, u) > 0);
 
     // Against the dense 3N x 3N matrix in Cartesian components.
-    const InfluenceOperator b(grid, 1., 0.3, InfluenceComponents::all, false);
+    const InfluenceOperator b(grid, SurfacePair{1., 0.3}, InfluenceComponents::all, false);
     Vector<double>          cartesian(3 * n), response;
     for (unsigned k = 0; k < n; ++k)
       {
