@@ -43,8 +43,11 @@ endif()
 configure_file(${PROJECT_SOURCE_DIR}/source/base/version_config.h.in
                ${CMAKE_BINARY_DIR}/generated/version_config.h @ONLY)
 
+include(GNUInstallDirs)
 add_library(dualcontact_lib ${DUALCONTACT_SOURCES})
-target_include_directories(dualcontact_lib PUBLIC include ${FFTW3_INCLUDE_DIR}
+target_include_directories(dualcontact_lib
+                           PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> ${FFTW3_INCLUDE_DIR}
                            PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(dualcontact_lib ${FFTW3_THREADS_LIBRARY} ${FFTW3_LIBRARY})
 deal_ii_setup_target(dualcontact_lib)
@@ -72,6 +75,34 @@ add_dependencies(dualcontact dualcontact_solver)
 add_executable(fig3_breakdown tools/fig3_breakdown.cc)
 target_link_libraries(fig3_breakdown dualcontact_lib)
 deal_ii_setup_target(fig3_breakdown)
+
+# Installation (cmake --install build --prefix DIR): the executables, the
+# library with its headers, and a CMake package, so that a deal.II program
+# of one's own links the engines: find_package(dualcontact), target
+# dualcontact::dualcontact (doc/examples/depth_study).
+include(CMakePackageConfigHelpers)
+set_target_properties(dualcontact_lib PROPERTIES OUTPUT_NAME dualcontact EXPORT_NAME dualcontact)
+install(TARGETS dualcontact dualcontact_solver RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS dualcontact_lib EXPORT dualcontactTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/dualcontact DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(_package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/dualcontact)
+install(EXPORT dualcontactTargets NAMESPACE dualcontact:: DESTINATION ${_package_dir})
+configure_package_config_file(source/dualcontactConfig.cmake.in
+                              ${CMAKE_BINARY_DIR}/dualcontactConfig.cmake INSTALL_DESTINATION ${_package_dir})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/dualcontactConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/dualcontactConfig.cmake ${CMAKE_BINARY_DIR}/dualcontactConfigVersion.cmake
+        DESTINATION ${_package_dir})
+# The manual page, from the program's own --help and --print-parameters.
+find_program(PYTHON3_FOR_MAN NAMES python3 HINTS /usr/bin NO_DEFAULT_PATH)
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/dualcontact.1
+                   COMMAND ${PYTHON3_FOR_MAN} ${PROJECT_SOURCE_DIR}/tools/make_manpage.py $<TARGET_FILE:dualcontact>
+                           > ${CMAKE_BINARY_DIR}/dualcontact.1
+                   DEPENDS dualcontact dualcontact_solver ${PROJECT_SOURCE_DIR}/tools/make_manpage.py
+                   COMMENT "The manual page dualcontact.1")
+add_custom_target(manual_page ALL DEPENDS ${CMAKE_BINARY_DIR}/dualcontact.1)
+install(FILES ${CMAKE_BINARY_DIR}/dualcontact.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
 enable_testing()
 add_subdirectory(tests)

@@ -153,11 +153,17 @@ add_test(NAME tools/cattaneo_poisson_check
 set_tests_properties(tools/accuracy_target_elliptic tools/accuracy_target_plane_strain
                      PROPERTIES ENVIRONMENT "${MPI_ENV}")
 
+# Installed as a library: the package, and a program of one's own built on it.
+add_test(NAME install/depth_study
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/output/install)
+set_tests_properties(install/depth_study PROPERTIES ENVIRONMENT "${MPI_ENV}")
+
 # The longest tests first. Without a timing history (a fresh clone, as on
 # CI) ctest starts tests in the order written, and the study tests above
 # come last: one of minutes started last holds up the end of the run.
 set_tests_properties(tools/accuracy_target_plane_strain scene/rolling_block cli/tet_ranks_2
                      cli/fem_cattaneo_two_ranks cli/tet_ranks_1 scene/cattaneo_strip
                      cli/fem_ranks_2_gmsh_plate scene/tet_block tools/cattaneo_poisson_check
-                     cli/fuzz_scenes
+                     cli/fuzz_scenes install/depth_study
                      PROPERTIES COST 1000)

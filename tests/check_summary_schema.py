@@ -58,6 +58,13 @@ def check_summary(path, sections, codes):
     bad = []
     summary = json.load(open(path))
     for name, members in summary.items():
+        if name == "units":
+            written = {k: v for s in summary.values() if isinstance(s, dict) for k, v in s.items()}
+            for key, unit in members.items():
+                documented = [sections[s][key] for s in sections if key in sections[s]]
+                if key not in written or not documented or documented[0] != unit:
+                    bad.append(f"units.{key} = {unit!r}: not a written key with that documented unit")
+            continue
         if name == "warnings":
             for w in members:
                 if not isinstance(w, dict) or set(w) != {"code", "message"}:

@@ -11,6 +11,11 @@ output directory DIR:
   check_user_answers.py stick-means-no-slip DIR [full-slip]
       every point surface_points.csv reports sticking has no slip (below
       1e-3 of the largest), and with full-slip none sticks at all;
+  check_user_answers.py vectors DIR
+      surface.vtu carries the traction and the slip as vectors, of the
+      lengths of their contact-frame components (pressure, traction_t1,
+      traction_t2; slip_t1, slip_t2), and the traction points into the
+      body (x3 > 0) where the pressure is;
   check_user_answers.py pressure-not-tensile DIR
       no pressure written (volume .vtu pieces, profile_final.csv) is
       negative: the sign rule of doc/conventions.md.
@@ -53,6 +58,23 @@ def stick_means_no_slip(d, full_slip=None):
     return bad
 
 
+def vectors(d):
+    a = vtu_arrays.arrays(os.path.join(d, "surface.vtu"))
+    if "traction" not in a or "slip" not in a:
+        return ["surface.vtu lacks the traction or slip vector"]
+    t, s, n = a["traction"], a["slip"], len(a["pressure"])
+    worst, inward = 0., True
+    for k in range(n):
+        length = math.hypot(a["pressure"][k], a["traction_t1"][k], a["traction_t2"][k])
+        worst = max(worst, abs(math.hypot(t[3 * k], t[3 * k + 1], t[3 * k + 2]) - length),
+                    abs(math.hypot(s[3 * k], s[3 * k + 1], s[3 * k + 2]) - math.hypot(a["slip_t1"][k], a["slip_t2"][k])))
+        inward &= a["pressure"][k] == 0 or t[3 * k + 2] > 0
+    scale = max(a["pressure"])
+    print(f"vectors against the frame components: largest difference {worst:.3g} (peak pressure {scale:.3g})")
+    bad = [] if worst <= 1e-6 * scale else ["the vectors are not the frame components"]
+    return bad + ([] if inward else ["a traction where the pressure is does not point into the body"])
+
+
 def pressure_not_tensile(d):
     lowest = {}
     for piece in glob.glob(os.path.join(d, "volume_*.vtu")) + glob.glob(os.path.join(d, "surface*.vtu")):
@@ -66,7 +88,7 @@ def pressure_not_tensile(d):
 
 
 checks = {"hertz-within": hertz_within, "force-held": force_held, "stick-means-no-slip": stick_means_no_slip,
-          "pressure-not-tensile": pressure_not_tensile}
+          "pressure-not-tensile": pressure_not_tensile, "vectors": vectors}
 bad = checks[sys.argv[1]](*sys.argv[2:])
 print("\n".join(bad) if bad else "as a new user expects")
 sys.exit(1 if bad else 0)

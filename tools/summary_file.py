@@ -12,7 +12,9 @@ import json
 def flatten(summary):
     flat = {}
     for name, value in summary.items():
-        if isinstance(value, dict):
+        if name == "units":  # {key: unit}, kept as it is
+            flat[name] = value
+        elif isinstance(value, dict):
             for key, leaf in value.items():
                 if key in flat:
                     raise ValueError(f"summary key {key!r} appears in two sections")

@@ -99,7 +99,21 @@ namespace dualcontact
     for (unsigned int i = 0; i < warning_list.size(); ++i)
       out << (i == 0 ? "\n    " : ",\n    ") << "{\"code\": " << json_string(warning_list[i].code)
           << ", \"message\": " << json_string(warning_list[i].message) << "}";
-    out << (warning_list.empty() ? "]\n" : "\n  ]\n") << "}\n";
+    out << (warning_list.empty() ? "],\n" : "\n  ],\n");
+    // The unit of each number written, in the scene's consistent system.
+    std::vector<std::string> units;
+    for (const auto &k : summary_schema())
+      if (k.unit.rfind("[", 0) == 0)
+        for (const auto &[key, value] : entries)
+          if (key == k.key)
+            {
+              units.push_back("    " + json_string(key) + ": " + json_string(k.unit));
+              break;
+            }
+    out << "  \"units\": {";
+    for (unsigned int i = 0; i < units.size(); ++i)
+      out << (i == 0 ? "\n" : ",\n") << units[i];
+    out << (units.empty() ? "}\n" : "\n  }\n") << "}\n";
   }
 
 } // namespace dualcontact

@@ -142,6 +142,17 @@ namespace dualcontact
         // With friction and rolling: the same names on both engines.
         const FrictionFields friction(state);
         friction.append_to(fields);
+        std::array<Vector<double>, 3> traction, slip;
+        if (state.traction.n_components() == 3)
+          {
+            traction = FrictionFields::in_global_frame(state.traction, c.direction, 0);
+            vectors.push_back({"traction", {{&traction[0], &traction[1], &traction[2]}}});
+          }
+        if (state.rolling_slip.n_points() == state.traction.n_points() && state.rolling_slip.n_components() == 3)
+          {
+            slip = FrictionFields::in_global_frame(state.rolling_slip, c.direction, 1);
+            vectors.push_back({"slip", {{&slip[0], &slip[1], &slip[2]}}});
+          }
         const std::string name = (iteration > 0 ? iteration_stem("surface", iteration) : "surface") + ".vtu";
         write_surface_vtu(dir + "/" + name, grid, fields, vectors);
         return name;
