@@ -2,6 +2,7 @@
 // marching, and free rolling's search for the creepage with F_x = 0.
 #include <dualcontact/app/contact_solve.h>
 #include <dualcontact/loading/free_rolling.h>
+#include <dualcontact/postprocess/closed_forms.h>
 
 #include <cmath>
 #include <iomanip>
@@ -28,12 +29,13 @@ namespace dualcontact
         return;
       }
     // The first secant step from Kalker's linear slope, dF_x/dxi = -G c^2 C11
-    // with Kalker's combined G (2 G for a rigid stamp) and C11 ~ 4 (c^2 the
+    // with Kalker's combined G and nu (2 G and nu for a rigid stamp; c^2 the
     // contact area over pi).
     double area = 0;
     for (unsigned int k = 0; k < form->n_points(); ++k)
       area += form->state().sets.in_contact(k) ? engine.body().point_areas()[k] : 0.;
-    const double slope = -scene.material.combined_shear_modulus() * (area / M_PI) * 4.;
+    const double c11   = ClosedForms::kalker_circular(scene.material.combined_poisson_ratio()).c11;
+    const double slope = -scene.material.combined_shear_modulus() * (area / M_PI) * c11;
     const double f_P   = scene.contact.law->friction_coefficient() *
                        total_normal_force(form->state().traction, constraint,
                                           engine.body().point_areas(), engine.symmetry_factor());

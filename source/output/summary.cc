@@ -54,6 +54,15 @@ namespace dualcontact
         out << json_string(std::get<std::string>(v));
       return out.str();
     }
+
+    /** "{...}" of @p members (each a whole "    key: value" line), as the sections are written. */
+    std::string json_object(const std::vector<std::string> &members)
+    {
+      std::string object = "{";
+      for (unsigned int i = 0; i < members.size(); ++i)
+        object += (i == 0 ? "\n" : ",\n") + members[i];
+      return object + (members.empty() ? "}" : "\n  }");
+    }
   } // namespace
 
   void Summary::warn(const std::string &code, const std::string &message)
@@ -90,10 +99,7 @@ namespace dualcontact
                   members.push_back("    " + json_string(key) + ": " + json_value(value));
                   break;
                 }
-        out << "  " << json_string(section.name) << ": {";
-        for (unsigned int i = 0; i < members.size(); ++i)
-          out << (i == 0 ? "\n" : ",\n") << members[i];
-        out << (members.empty() ? "},\n" : "\n  },\n");
+        out << "  " << json_string(section.name) << ": " << json_object(members) << ",\n";
       }
     out << "  \"warnings\": [";
     for (unsigned int i = 0; i < warning_list.size(); ++i)
@@ -110,10 +116,7 @@ namespace dualcontact
               units.push_back("    " + json_string(key) + ": " + json_string(k.unit));
               break;
             }
-    out << "  \"units\": {";
-    for (unsigned int i = 0; i < units.size(); ++i)
-      out << (i == 0 ? "\n" : ",\n") << units[i];
-    out << (units.empty() ? "}\n" : "\n  }\n") << "}\n";
+    out << "  \"units\": " << json_object(units) << "\n}\n";
   }
 
 } // namespace dualcontact
