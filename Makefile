@@ -4,7 +4,7 @@
 BUILD ?= build
 JOBS  ?= 2
 
-.PHONY: all setup build run test benchmark benchmark-fem benchmark-step42 benchmark-rolling verify paper-example figures clean
+.PHONY: all setup build run test benchmark benchmark-fem benchmark-step42 benchmark-rolling benchmark-newton verify paper-example figures clean
 
 all: run
 
@@ -32,6 +32,9 @@ benchmark-step42: build
 
 benchmark-rolling: build
 	/usr/bin/python3 tools/rolling_study.py $(BUILD)
+
+benchmark-newton: build
+	/usr/bin/python3 tools/benchmark_newton.py $(BUILD) --fem
 
 verify: build
 	/usr/bin/python3 tools/verify_fem.py $(BUILD)

@@ -110,8 +110,11 @@ for key in ["total_force", "max_pressure", "centre_pressure", "contact_area", "d
         [k for k in optional if k in a and k in b]:
     # Relative to the key's own size; a tangential force that is zero by
     # symmetry is held against the normal force instead.
+    # Never below the round-off of a sum over the contact points (1e-13 of
+    # the normal force): a resumed Newton step takes another path to the
+    # same answer, and a zero's round-off differs.
     scale = max(abs(a[key]), 1e-6 * abs(a["total_force"]))
-    if abs(a[key] - b[key]) > args.tolerance * scale:
+    if abs(a[key] - b[key]) > max(args.tolerance * scale, 1e-13 * abs(a["total_force"])):
         bad.append(f"{key}: {a[key]} uninterrupted, {b[key]} resumed")
 if args.same_iterations and a["iterations"] != b["iterations"]:
     bad.append(f"iterations: {a['iterations']} uninterrupted, {b['iterations']} resumed")

@@ -65,7 +65,8 @@ namespace dualcontact
     if (parameters.method == RollingMethod::direct)
       {
         form->set_target_rule(
-          [this](const SurfaceState &state) { return rolling->target(state, constraint); });
+          [this](const SurfaceState &state) { return rolling->target(state, constraint); },
+          [this](const SurfaceField &v) { return rolling->undo_difference(v, constraint); });
         outcome.result = solve_stage_step();
         return outcome.result.converged;
       }

@@ -84,6 +84,37 @@ namespace dualcontact
         return surface.approximate_stiffness(r, z);
       }
 
+      void apply_residual_linear(const SurfaceField &v, SurfaceField &out) override
+      {
+        surface.compliance(v, out);
+        if (!target_rule)
+          return;
+        // The rule is affine in the displacement: its linear part is the
+        // rule at this displacement less the rule at none.
+        SurfaceState moved, still;
+        moved.displacement = out;
+        still.displacement.reinit(out.n_points(), out.n_components());
+        const SurfaceField at_v = target_rule(moved), at_zero = target_rule(still);
+        for (unsigned int k = 0; k < n_points(); ++k)
+          for (unsigned int j = 1; j < out.n_components(); ++j)
+            out(k, j) -= at_v(k, j) - at_zero(k, j);
+      }
+
+      bool precondition_residual(const SurfaceField &r, SurfaceField &z,
+                                 const std::vector<bool> &kept) override
+      {
+        if (!target_rule)
+          return surface.approximate_stiffness(r, z);
+        if (!target_inverse)
+          return false;
+        SurfaceField undone = target_inverse(r);
+        for (unsigned int k = 0; k < n_points(); ++k)
+          if (!kept[k])
+            for (unsigned int j = 0; j < undone.n_components(); ++j)
+              undone(k, j) = 0;
+        return surface.approximate_stiffness(undone, z);
+      }
+
       std::vector<bool> at_bound_when(const std::vector<bool> &in_contact) const override
       {
         std::vector<bool> out(in_contact.size()); // p = 0 where out of contact
@@ -161,6 +192,17 @@ namespace dualcontact
       bool precondition(const SurfaceField &r, SurfaceField &z) override
       {
         return surface.approximate_compliance(r, z);
+      }
+
+      void apply_residual_linear(const SurfaceField &v, SurfaceField &out) override
+      {
+        apply_linear(v, out);
+      }
+
+      bool precondition_residual(const SurfaceField &r, SurfaceField &z,
+                                 const std::vector<bool> &) override
+      {
+        return precondition(r, z);
       }
 
       std::vector<bool> at_bound_when(const std::vector<bool> &in_contact) const override

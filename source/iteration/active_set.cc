@@ -23,7 +23,7 @@ namespace dualcontact
      * is this rule for any c > 0: no constant to choose. The first set is
      * the form's expected contact if it has one (the answer on a coarser
      * mesh, app/nested_start.h), else Hertz's estimate
-     * (first_contact_set); the iteration ends when the set
+     * (half_overlap_contact, iteration/scheme.h); the iteration ends when the set
      * repeats: the next solve is the last one again and the
      * change is zero. A new set is solved to 1e-3 of its load only (it has
      * only to find the next set; inexact Newton), and moves a point only by
@@ -53,7 +53,7 @@ namespace dualcontact
       bool first_iterate(Formulation &form, SurfaceField &x, SurfaceField &r) override
       {
         const auto guess = form.take_expected_contact();
-        at_bound         = form.at_bound_when(guess ? *guess : first_contact_set(form.gap_values()));
+        at_bound         = form.at_bound_when(guess ? *guess : half_overlap_contact(form.gap_values()));
         moved_before.assign(at_bound.size(), false);
         solve(form, x, loose_tolerance);
         r = residual;
@@ -108,25 +108,6 @@ namespace dualcontact
       }
 
     private:
-      /**
-       * The points where the stamp overlaps the undeformed body by at least
-       * half its deepest overlap. Hertz's contact radius is that of half
-       * the approach (a^2 = R delta where the overlap's is 2 R delta): exact
-       * for a paraboloid on a half-space, a flat punch's whole face, and for
-       * other bodies a start the steps correct both ways. The whole overlap
-       * would be a set too large by sqrt(2) in radius, and a step moves the
-       * rim by a few rows of nodes: the count would grow with the mesh
-       * (the ball on a block: 2, 3, 5, 6, 11 steps from 921 to 1.08M dofs).
-       */
-      static std::vector<bool> first_contact_set(const Vector<double> &gap)
-      {
-        const double      deepest = std::min(0., *std::min_element(gap.begin(), gap.end()));
-        std::vector<bool> in_contact(gap.size());
-        for (unsigned int k = 0; k < gap.size(); ++k)
-          in_contact[k] = gap[k] <= 0.5 * deepest && gap[k] <= 0;
-        return in_contact;
-      }
-
       std::vector<bool>              at_bound; ///< this step's set
       std::vector<bool>              moved_before; ///< the point has changed side in this run
       bool                           loose = true; ///< new sets solved loosely

@@ -7,7 +7,8 @@
   X(accelerated, arg)               \
   X(conjugate_gradient, arg)        \
   X(anderson, arg)                  \
-  X(active_set, arg)
+  X(active_set, arg)                \
+  X(semismooth_newton, arg)
 
 namespace dualcontact
 {

@@ -1,6 +1,10 @@
 #include <dualcontact/loading/rolling.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <numeric>
 
 namespace dualcontact
 {
@@ -80,7 +84,14 @@ namespace dualcontact
     , parameters(parameters)
     , xi(parameters.longitudinal_creepage)
     , ball_slip(rolling_path.position.size())
+    , downstream_order(rolling_path.position.size())
   {
+    // Upstream lies at x1 - h: increasing x1 visits each point after it.
+    std::iota(downstream_order.begin(), downstream_order.end(), 0u);
+    std::stable_sort(downstream_order.begin(), downstream_order.end(),
+                     [&](const unsigned int a, const unsigned int b) {
+                       return rolling_path.position[a][0] < rolling_path.position[b][0];
+                     });
     if (parameters.mode != RollingMode::kinematic)
       return;
     // The ball's centre is R above its lowest point, which is at x3 = delta.
@@ -118,10 +129,9 @@ namespace dualcontact
   namespace
   {
     /** The displacement vector at point @p k from its frame components. */
-    Tensor<1, 3> displacement_vector(const SurfaceField &u, const ContactConstraint &c,
+    Tensor<1, 3> displacement_vector(const SurfaceField &u, const RollingKinematics::Frame &frame,
                                      const unsigned int k)
     {
-      const auto   frame = contact_frame(c.direction[k]);
       Tensor<1, 3> v;
       for (unsigned int j = 0; j < 3; ++j)
         v += u(k, j) * frame[j];
@@ -131,15 +141,16 @@ namespace dualcontact
 
   SurfaceField RollingKinematics::target(const SurfaceState &state, const ContactConstraint &c) const
   {
-    const SurfaceField &u = state.displacement;
-    const double        h = rolling_path.step;
-    SurfaceField        target(u.n_points(), u.n_components());
+    const SurfaceField      &u      = state.displacement;
+    const double             h      = rolling_path.step;
+    const std::vector<Frame> &frames = frames_of(c);
+    SurfaceField             target(u.n_points(), u.n_components());
     for (unsigned int k = 0; k < u.n_points(); ++k)
       {
-        const Tensor<1, 3> there = displacement_vector(u, c, rolling_path.upstream[k]) - h * rigid_slip(k);
-        const auto         frame = contact_frame(c.direction[k]);
+        const unsigned int up    = rolling_path.upstream[k];
+        const Tensor<1, 3> there = displacement_vector(u, frames[up], up) - h * rigid_slip(k);
         for (unsigned int j = 1; j < 3; ++j)
-          target(k, j) = there * frame[j];
+          target(k, j) = there * frames[k][j];
       }
     return target;
   }
@@ -152,5 +163,40 @@ namespace dualcontact
       for (unsigned int j = 1; j < 3; ++j)
         s(k, j) = (state.displacement(k, j) - target_now(k, j)) / rolling_path.step;
     return s;
+  }
+
+  SurfaceField RollingKinematics::undo_difference(const SurfaceField &v, const ContactConstraint &c) const
+  {
+    SurfaceField u(v);
+    if (u.n_components() < 3)
+      return u;
+    const std::vector<Frame> &frames = frames_of(c);
+    for (const unsigned int k : downstream_order)
+      {
+        const unsigned int up = rolling_path.upstream[k];
+        if (up == k)
+          continue;
+        const Tensor<1, 3> there = displacement_vector(u, frames[up], up);
+        for (unsigned int j = 1; j < 3; ++j)
+          u(k, j) = v(k, j) + there * frames[k][j];
+      }
+    return u;
+  }
+
+  const std::vector<RollingKinematics::Frame> &
+  RollingKinematics::frames_of(const ContactConstraint &c) const
+  {
+    // The directions change only with the stamp's position (force
+    // control): a comparison is cheaper than the frames.
+    const std::size_t bytes = c.direction.size() * sizeof(Tensor<1, 3>);
+    if (frame_directions.size() != c.direction.size() ||
+        std::memcmp(frame_directions.data(), c.direction.data(), bytes) != 0)
+      {
+        frame_directions = c.direction;
+        frames.resize(c.direction.size());
+        for (unsigned int k = 0; k < frames.size(); ++k)
+          frames[k] = contact_frame(c.direction[k]);
+      }
+    return frames;
   }
 } // namespace dualcontact

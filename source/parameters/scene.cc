@@ -38,6 +38,12 @@ namespace dualcontact
             "the contact law '" + contact.law_name +
               "' needs the primal algorithm (the dual form prescribes the normal "
               "displacement only)");
+    require(contact.algorithm == Algorithm::primal ||
+              scheme_registry().create(solver.scheme)->handles_dual(),
+            locate, "Solver/Scheme",
+            "the scheme '" + solver.scheme +
+              "' steps the primal form only (use Contact/Algorithm = primal, or 'active set' "
+              "for the dual form)");
     const bool finite_body = body.engine == Engine::finite_element;
     // A tangential load is odd in the symmetry plane x1 = 0 (and a
     // coupled pressure's tangential traction need not be even in a cut model).

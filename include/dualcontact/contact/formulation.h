@@ -49,6 +49,23 @@ namespace dualcontact
     virtual void apply_linear(const SurfaceField &v, SurfaceField &out) = 0;
 
     /**
+     * @brief The whole linear part of r, a target rule's included: r(x + v)
+     * - r(x) (a Newton step's operator); apply_linear() where there is no
+     * rule (always on the dual form, which takes no friction).
+     */
+    virtual void apply_residual_linear(const SurfaceField &v, SurfaceField &out) = 0;
+
+    /**
+     * @brief z ~ (the whole linear part)^{-1} r: precondition() after the
+     * rule's inverse, if the rule has one, whose result is cut to the
+     * points @p kept (where the rows of a Newton step's system are: the
+     * inverse of the rolling difference carries r downstream of them);
+     * false as precondition() is.
+     */
+    virtual bool precondition_residual(const SurfaceField &r, SurfaceField &z,
+                                       const std::vector<bool> &kept) = 0;
+
+    /**
      * @brief z ~ (the linear part)^{-1} r, cheaply (the body's approximate
      * stiffness for the primal form, its approximate compliance for the
      * dual); false when the body offers none.
@@ -114,7 +131,13 @@ namespace dualcontact
      * displacement); an empty rule goes back to the fixed target.
      */
     using TargetRule = std::function<SurfaceField(const SurfaceState &)>;
-    void set_target_rule(TargetRule rule) { target_rule = std::move(rule); }
+    /** @brief The inverse of the rule's linear part (RollingKinematics::undo_difference). */
+    using TargetInverse = std::function<SurfaceField(const SurfaceField &)>;
+    void set_target_rule(TargetRule rule, TargetInverse inverse = {})
+    {
+      target_rule    = std::move(rule);
+      target_inverse = std::move(inverse);
+    }
 
     /** @brief False when a target rule makes the residual's linear part unsymmetric. */
     bool symmetric() const { return !target_rule; }
@@ -132,6 +155,7 @@ namespace dualcontact
     const Vector<double> &point_areas() const { return surface.point_areas(); }
     unsigned int        n_points() const { return surface.n_points(); }
     unsigned int        n_components() const { return law.n_components(); }
+    double              friction_coefficient() const { return law.friction_coefficient(); }
 
   protected:
     SurfaceOperator  &surface;
@@ -139,6 +163,7 @@ namespace dualcontact
     Vector<double>    gap;
     SurfaceField      tangential_target;
     TargetRule        target_rule;
+    TargetInverse     target_inverse;
     SurfaceState      current;
     std::optional<std::vector<bool>> expected_contact;
 

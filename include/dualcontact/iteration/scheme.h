@@ -12,7 +12,9 @@
 #include <dualcontact/base/registry.h>
 #include <dualcontact/contact/formulation.h>
 
+#include <algorithm>
 #include <memory>
+#include <vector>
 
 namespace dualcontact
 {
@@ -46,6 +48,9 @@ namespace dualcontact
      * momentum and conjugate directions need a symmetric one.
      */
     virtual bool handles_unsymmetric() const { return false; }
+
+    /** @brief Whether it can step the dual form (the displacement bounded by the gap). */
+    virtual bool handles_dual() const { return true; }
 
     /** @brief Whether it needs the form's precondition() (Formulation). */
     virtual bool needs_preconditioner() const { return false; }
@@ -112,6 +117,28 @@ namespace dualcontact
     for (unsigned int i = 0; i < v.size(); ++i)
       v[i] -= rho * g[i];
     form.project(y);
+  }
+
+  /**
+   * @brief A first guess of the contact set before anything is solved: the
+   * points where the stamp overlaps the undeformed body by at least half
+   * its deepest overlap. Hertz's contact radius is that of half the
+   * approach (a^2 = R delta where the overlap's is 2 R delta): exact for a
+   * paraboloid on a half-space, a flat punch's whole face, and for other
+   * bodies a start the steps correct both ways. The whole overlap would be
+   * a set too large by sqrt(2) in radius, and a step moves the rim by a few
+   * rows of nodes: the count would grow with the mesh (the ball on a block:
+   * 2, 3, 5, 6, 11 active-set steps from 921 to 1.08M dofs).
+   */
+  inline std::vector<bool> half_overlap_contact(const Vector<double> &gap)
+  {
+    double deepest = 0;
+    for (const double g : gap)
+      deepest = std::min(deepest, g);
+    std::vector<bool> in_contact(gap.size());
+    for (unsigned int k = 0; k < gap.size(); ++k)
+      in_contact[k] = gap[k] <= 0.5 * deepest && gap[k] <= 0;
+    return in_contact;
   }
 
   using SchemeRegistry = Registry<Scheme>;

@@ -25,6 +25,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <array>
 #include <vector>
 
 namespace dualcontact
@@ -113,12 +114,27 @@ namespace dualcontact
      */
     SurfaceField slip(const SurfaceState &state, const ContactConstraint &constraint) const;
 
+    /**
+     * @brief The inverse of the target's linear part taken from the
+     * displacement, v -> v - (target(v) - target(0)) on components 1, 2:
+     * u with u - L u = @p v, summed along each line from the inflow edge
+     * (where the upstream point is the point itself, u = v). A Newton
+     * scheme's preconditioner undoes the rolling difference with it.
+     */
+    SurfaceField undo_difference(const SurfaceField &v, const ContactConstraint &constraint) const;
+
+    using Frame = std::array<Tensor<1, 3>, 3>;
 
   private:
     RollingPath               rolling_path;
     RollingParameters         parameters;
     double                    xi;
     std::vector<Tensor<1, 3>> ball_slip; ///< the turning ball's part of w, per point
+    std::vector<unsigned int> downstream_order; ///< each point after its upstream one
+    mutable std::vector<Tensor<1, 3>> frame_directions; ///< the c the frames are of
+    mutable std::vector<Frame>        frames;
+    /** Each point's contact frame for the directions of @p c (kept while they hold). */
+    const std::vector<Frame> &frames_of(const ContactConstraint &c) const;
     Tensor<1, 3>              rigid_slip(unsigned int k) const;
   };
 

@@ -91,7 +91,7 @@ namespace dualcontact
     registry.add({"coulomb",
                   "Coulomb friction, |sigma_T| <= f |sigma_N| (Section 4, example 2), "
                   "normal and tangential unknowns solved together with the "
-                  "(1 - 2 nu) coupling, primal iteration on the half-space",
+                  "(1 - 2 nu) coupling, on the primal form of either engine",
                   [](dealii::ParameterHandler &prm) { return std::make_unique<Coulomb>(prm); },
                   Coulomb::declare});
   }

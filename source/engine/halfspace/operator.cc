@@ -117,14 +117,41 @@ namespace dualcontact
 
   bool HalfSpaceOperator::approximate_stiffness(const SurfaceField &u, SurfaceField &t)
   {
-    if (u.n_components() != 1)
-      return false;
     // The influence operator's area-free cell tractions are the field's
     // values: the inverse acts on them directly (frames off the vertical
-    // only make it a little less close).
-    t.reinit(u.n_points(), 1);
-    matrix->apply_normal_inverse(t.values(), u.values());
+    // only make it a little less close). A tangential component takes the
+    // normal block's inverse scaled by the ratio of a cell's own normal and
+    // tangential compliances: Cerruti's kernel is Boussinesq's within
+    // (1 - nu) at every wavelength, and the coupling blocks, (1 - 2 nu)
+    // smaller, are left out.
+    t.reinit(u.n_points(), u.n_components());
+    Vector<double> block;
+    for (unsigned int j = 0; j < u.n_components(); ++j)
+      {
+        matrix->apply_normal_inverse(block, u.component(j));
+        const double scale = j == 0 ? 1. : normal_to_tangential_ratio();
+        for (unsigned int k = 0; k < u.n_points(); ++k)
+          t(k, j) = scale * block[k];
+      }
     return true;
+  }
+
+  double HalfSpaceOperator::normal_to_tangential_ratio()
+  {
+    if (tangential_ratio > 0)
+      return tangential_ratio;
+    const unsigned int centre = grid.n_cells() / 2;
+    double             own[2];
+    for (unsigned int j = 0; j < 2; ++j)
+      {
+        SurfaceField unit(grid.n_cells(), j + 1), u;
+        unit(centre, j) = 1;
+        compliance(unit, u);
+        --n_applications;
+        own[j] = u(centre, j);
+      }
+    tangential_ratio = own[1] > 0 ? own[0] / own[1] : 1.;
+    return tangential_ratio;
   }
 
   bool HalfSpaceOperator::approximate_compliance(const SurfaceField &t, SurfaceField &u)

@@ -35,8 +35,9 @@ namespace dualcontact
     void         stiffness(const SurfaceField &u, SurfaceField &t) override;
     /**
      * @brief The normal block's circulant inverse (InfluenceOperator::
-     * apply_normal_inverse), the normal component read as the z traction;
-     * frictionless fields only.
+     * apply_normal_inverse), the normal component read as the z traction,
+     * each tangential one as its traction scaled by the normal-to-tangential
+     * ratio of a cell's own compliance.
      */
     bool approximate_stiffness(const SurfaceField &u, SurfaceField &t) override;
     /** @brief The compliance itself: one convolution, as cheap as it gets. */
@@ -70,6 +71,11 @@ namespace dualcontact
     std::vector<Vector<double>> frame_axis;
     Vector<double>              areas;
     mutable Vector<double>      traction, response;
+
+    double tangential_ratio = 0; ///< of a cell's own compliances, once known
+
+    /** A cell's own normal compliance over its own tangential one. */
+    double normal_to_tangential_ratio();
 
     /** The Cartesian traction blocks of [B]'s components from a frame field. */
     void to_traction(const SurfaceField &t) const;

@@ -1,0 +1,135 @@
+#include <dualcontact/iteration/newton_system.h>
+#include <dualcontact/iteration/scheme.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace dualcontact
+{
+  namespace
+  {
+    /**
+     * The semismooth Newton step for contact with Coulomb friction, on the
+     * primal form (Alart and Curnier's augmented Lagrangian, 1991, in the
+     * primal-dual active-set reading of Hueber, Stadler and Wohlmuth,
+     * 2008). The answer is the fixed point t = P(y), y = t - c r(t), of the
+     * paper's projected step with a step c made from the body's own
+     * compliance; each Newton step sorts the points by y of the current
+     * iterate into separated, stick and slip, and solves the problem
+     * linearised on those sets (NewtonSystem) by GMRES. It ends when the
+     * sets repeat: the last solve, to full accuracy, is the answer.
+     * doc/theory.md section 11 says why this form and not another.
+     */
+    class SemismoothNewton : public Scheme
+    {
+    public:
+      double stable_step_factor() const override { return 1.; }
+      bool   monotone() const override { return false; }
+      bool   uses_step() const override { return false; }
+      bool   handles_unsymmetric() const override { return true; }
+      bool   handles_dual() const override { return false; }
+      bool   iterate_may_end() const override { return !last_loose; }
+
+      void start(const SurfaceField &) override
+      {
+        steps      = 0;
+        last_loose = false;
+        previous.clear();
+      }
+
+      void advance(Formulation &form, double, const SurfaceField &r, SurfaceField &x) override
+      {
+        if (complementarity_step == 0)
+          complementarity_step = own_stiffness(form);
+        NewtonSets sets = ++steps == 1 && uninformed(x) ?
+                            NewtonSets::from_overlap(form.gap_values()) :
+                            NewtonSets::from_iterate(x, r, complementarity_step,
+                                                     form.friction_coefficient());
+        // A new set is solved loosely (it has only to find the next one);
+        // the set that repeats, to full accuracy, and then once more.
+        const bool repeated = sets.status == previous;
+        previous            = sets.status;
+        last_loose          = !repeated;
+        NewtonSystem system(form, std::move(sets), complementarity_step);
+        system.solve(x, r, repeated ? tight_tolerance : loose_tolerance, !repeated);
+        gmres_iterations += system.iterations();
+        form.project(x);
+      }
+
+      unsigned int gmres_iterations = 0;
+
+    private:
+      double                   complementarity_step = 0; ///< c, fixed per body
+      unsigned int             steps                = 0;
+      bool                     last_loose           = false;
+      std::vector<PointStatus> previous;
+
+      /**
+       * A new set's GMRES, relative to its starting residual. The sets
+       * move the same at 1e-2 as at 1e-5 (they oscillate at the rim of a
+       * rolling stick zone alike), and 1e-2 costs the fewest applications
+       * (the paper's rolling scene, M = 64: 641 at 1e-2, 768 at 1e-3, 1152
+       * at 1e-5; Cattaneo-Mindlin: 132 and 160 at 1e-2 and 1e-3).
+       */
+      static constexpr double loose_tolerance = 1e-2;
+      static constexpr double tight_tolerance = 1e-10; ///< the repeated set's
+      /**
+       * Measured on Cattaneo-Mindlin (M = 64) and the paper's rolling scene
+       * (M = 16): 1 fails, 0.1 takes 38 steps, 1e-2 to 1e-6 take 13 and 14;
+       * GMRES is cheapest at 1e-3 to 1e-4.
+       */
+      static constexpr double step_scale = 1e-3;
+
+      /**
+       * c = step_scale / (the normal compliance of the point deepest in the
+       * overlap). Any c > 0 has the same answer, and after an exact solve
+       * the normal sets and a stick point's do not depend on c (there r = 0,
+       * or t = 0); a slip point goes back to stick where its slip turns
+       * against its traction, which a small c reads as the sign of n . r_T
+       * and a large one as the size of r_T: at c of one point's own
+       * stiffness the tangential step of Cattaneo-Mindlin flips every slip
+       * direction at each step, and does not converge.
+       */
+      static double own_stiffness(Formulation &form)
+      {
+        const Vector<double> &gap     = form.gap_values();
+        const unsigned int    deepest = std::min_element(gap.begin(), gap.end()) - gap.begin();
+        SurfaceField          unit(form.n_points(), form.n_components()), u;
+        unit(deepest, 0) = 1;
+        form.apply_residual_linear(unit, u);
+        return u(deepest, 0) > 0 ? step_scale / u(deepest, 0) : 1.;
+      }
+
+      /**
+       * The primal form's x^0, a uniform pressure with no tangential
+       * traction, says nothing of where contact is: the first sets are then
+       * the overlap's (NewtonSets::from_overlap). A state carried from an
+       * earlier run (a load step) is used as it is.
+       */
+      static bool uninformed(const SurfaceField &x)
+      {
+        const Vector<double> normal = x.component(0);
+        for (unsigned int k = 0; k < normal.size(); ++k)
+          if (normal[k] != normal[0])
+            return false;
+        for (unsigned int j = 1; j < x.n_components(); ++j)
+          if (x.component(j).linfty_norm() != 0)
+            return false;
+        return true;
+      }
+    };
+  } // namespace
+
+  void register_semismooth_newton(SchemeRegistry &registry)
+  {
+    registry.add({"semismooth newton",
+                  "the semismooth Newton step for Coulomb friction (Alart-Curnier, "
+                  "in active-set form): each iteration sorts the points into "
+                  "separated, stick and slip and solves the problem linearised on "
+                  "those sets by GMRES, preconditioned by the body's approximate "
+                  "stiffness; ends when the sets repeat; no step estimate; with or "
+                  "without friction, steady rolling included",
+                  [] { return std::make_unique<SemismoothNewton>(); },
+                  {}});
+  }
+} // namespace dualcontact
