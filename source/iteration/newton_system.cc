@@ -231,7 +231,6 @@ namespace dualcontact
                                         std::to_string(e.last_residual) + " of " +
                                         std::to_string(start_norm) + ")");
           }
-        gmres_iterations += control.last_step();
       }
     step += start;
     expand(step, t);

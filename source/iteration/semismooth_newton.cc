@@ -52,11 +52,9 @@ namespace dualcontact
         last_loose          = !repeated;
         NewtonSystem system(form, std::move(sets), complementarity_step);
         system.solve(x, r, repeated ? tight_tolerance : loose_tolerance, !repeated);
-        gmres_iterations += system.iterations();
         form.project(x);
       }
 
-      unsigned int gmres_iterations = 0;
 
     private:
       double                   complementarity_step = 0; ///< c, fixed per body
@@ -65,19 +63,13 @@ namespace dualcontact
       std::vector<PointStatus> previous;
 
       /**
-       * A new set's GMRES, relative to its starting residual. The sets
-       * move the same at 1e-2 as at 1e-5 (they oscillate at the rim of a
-       * rolling stick zone alike), and 1e-2 costs the fewest applications
-       * (the paper's rolling scene, M = 64: 641 at 1e-2, 768 at 1e-3, 1152
-       * at 1e-5; Cattaneo-Mindlin: 132 and 160 at 1e-2 and 1e-3).
+       * A new set's GMRES, relative to its starting residual: the step has
+       * only to find the next set, and a looser solve moves the sets no
+       * differently.
        */
       static constexpr double loose_tolerance = 1e-2;
       static constexpr double tight_tolerance = 1e-10; ///< the repeated set's
-      /**
-       * Measured on Cattaneo-Mindlin (M = 64) and the paper's rolling scene
-       * (M = 16): 1 fails, 0.1 takes 38 steps, 1e-2 to 1e-6 take 13 and 14;
-       * GMRES is cheapest at 1e-3 to 1e-4.
-       */
+      /** c in units of one point's own stiffness (own_stiffness()). */
       static constexpr double step_scale = 1e-3;
 
       /**
@@ -86,9 +78,8 @@ namespace dualcontact
        * the normal sets and a stick point's do not depend on c (there r = 0,
        * or t = 0); a slip point goes back to stick where its slip turns
        * against its traction, which a small c reads as the sign of n . r_T
-       * and a large one as the size of r_T: at c of one point's own
-       * stiffness the tangential step of Cattaneo-Mindlin flips every slip
-       * direction at each step, and does not converge.
+       * and a large one as the size of r_T; at c of one point's own
+       * stiffness the slip directions flip from step to step.
        */
       static double own_stiffness(Formulation &form)
       {

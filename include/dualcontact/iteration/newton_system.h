@@ -64,8 +64,6 @@ namespace dualcontact
      */
     void solve(SurfaceField &t, const SurfaceField &r, double tolerance, bool relative);
 
-    unsigned int iterations() const { return gmres_iterations; }
-
     /** @brief The unknowns -> the traction field they stand for (E). */
     void expand(const Vector<double> &z, SurfaceField &t) const;
     /** @brief L z: the linearised rows at the unknowns @p z. */
@@ -79,7 +77,6 @@ namespace dualcontact
     const double       c;
     const unsigned int n, n_components;
     std::vector<bool>  in_contact; ///< where the rows are
-    unsigned int       gmres_iterations = 0;
 
     /** The unknowns standing for @p t (its own values; t_N and m . t_T at a slip point). */
     Vector<double> unknowns_of(const SurfaceField &t) const;

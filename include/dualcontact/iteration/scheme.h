@@ -126,9 +126,8 @@ namespace dualcontact
    * approach (a^2 = R delta where the overlap's is 2 R delta): exact for a
    * paraboloid on a half-space, a flat punch's whole face, and for other
    * bodies a start the steps correct both ways. The whole overlap would be
-   * a set too large by sqrt(2) in radius, and a step moves the rim by a few
-   * rows of nodes: the count would grow with the mesh (the ball on a block:
-   * 2, 3, 5, 6, 11 active-set steps from 921 to 1.08M dofs).
+   * a set too large by sqrt(2) in radius, and as a step moves the rim by a
+   * few rows of nodes, the count would grow with the mesh.
    */
   inline std::vector<bool> half_overlap_contact(const Vector<double> &gap)
   {
