@@ -4,7 +4,7 @@
 BUILD ?= build
 JOBS  ?= 2
 
-.PHONY: all setup build run test benchmark benchmark-fem benchmark-step42 benchmark-rolling benchmark-newton verify paper-example figures clean
+.PHONY: all setup build run test benchmark benchmark-fem benchmark-step42 benchmark-rolling benchmark-newton verify paper-example figures pin-answers clean
 
 all: run
 
@@ -20,6 +20,11 @@ run: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# Rewrite the pinned answers (tests/answers/) from fresh runs: only on
+# purpose, saying in the commit why they moved. CASES="scene/x cli/y" limits it.
+pin-answers: build
+	/usr/bin/python3 tests/answers.py pin --build $(BUILD) $(CASES)
 
 benchmark: build
 	/usr/bin/python3 tools/benchmark_halfspace.py $(BUILD)

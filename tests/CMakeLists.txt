@@ -8,6 +8,8 @@
 #    "# ARGS:", "# MPI:", "# EXIT:", "# EXPECT:", "# FORBID:", "# FILES:",
 #    "# CHECK:" and "# NEEDS:". Test name: cli/<name>.
 #  - prm/*.prm: every scene runs and converges. Test name: scene/<name>.
+#  - tests/answers/<group>/<case>.json: the pinned answers of each scene and
+#    of some cli cases. Test name: answer/<group>/<case>.
 
 find_program(PYTHON3 NAMES python3 HINTS /usr/bin NO_DEFAULT_PATH)
 find_program(MPIEXEC_PROGRAM NAMES mpirun mpiexec)
@@ -116,8 +118,31 @@ foreach(scene ${scene_files})
   get_filename_component(name ${scene} NAME_WE)
   set(out ${CLI_OUT}/scene/${name})
   add_run(scene/${name} 0 COMMAND ${DC} --output ${out} ${scene} EXPECT "converged after"
-          FILES ${out}/summary.json ${out}/history.csv)
+          FORBID "NOT converged" FILES ${out}/summary.json ${out}/history.csv)
   set_tests_properties(scene/${name} PROPERTIES FIXTURES_SETUP scene_${name})
+endforeach()
+
+# --- Pinned answers: tests/answers/<group>/<case>.json against the case's run --
+# Every scene in prm/ is pinned (one without a reference fails), and the cli
+# cases that have a reference; tests/answers.py pin (make pin-answers)
+# regenerates them.
+set(pinned_cases "")
+foreach(scene ${scene_files})
+  get_filename_component(name ${scene} NAME_WE)
+  list(APPEND pinned_cases scene/${name})
+endforeach()
+file(GLOB pinned_cli CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/answers/cli/*.json)
+foreach(file ${pinned_cli})
+  get_filename_component(name ${file} NAME_WE)
+  list(APPEND pinned_cases cli/${name})
+endforeach()
+foreach(case ${pinned_cases})
+  string(REGEX REPLACE "^scene/" "scene_" fixture ${case})
+  string(REGEX REPLACE "^cli/" "" fixture ${fixture})
+  add_test(NAME answer/${case}
+           COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/answers.py check ${case}
+                   --output ${CLI_OUT}/${case})
+  set_tests_properties(answer/${case} PROPERTIES FIXTURES_REQUIRED ${fixture})
 endforeach()
 
 # --- summary.json's document is the program's schema --------------------------

@@ -7,7 +7,7 @@
   as printed, in the output of `dualcontact prm/ball_halfspace.prm`;
 - the ball-on-block counts ("converges in N dual iterations instead of M")
   are those of prm/ball_block.prm with conjugate gradients and with the
-  scene's own scheme;
+  first-order scheme;
 - the test count ("(N tests,") is ctest's, in DC's build folder.
 
 A change that moves one of these fails here until the README says the new
@@ -49,7 +49,7 @@ else:
     def iterations(*sets):
         found = re.search(r"converged after (\d+) iterations", run("prm/ball_block.prm", *sets))
         return found.group(1) if found else "none"
-    cg, default = iterations("Solver/Scheme=conjugate gradient"), iterations()
+    cg, default = iterations("Solver/Scheme=conjugate gradient"), iterations("Solver/Scheme=first order")
     if (cg, default) != counts.groups():
         bad.append(f"README says {counts.group(1)} and {counts.group(2)} iterations on ball_block, "
                    f"the runs take {cg} and {default}")

@@ -22,7 +22,8 @@ TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 def run(build, settings):
     return dualcontact_runs.run(build, "ball_block.prm", {
-        "Stamp/Shape": "paraboloid", "Output/Profile iterations": 1, **settings})
+        "Stamp/Shape": "paraboloid", "Output/Profile iterations": 1,
+        "Solver/Scheme": "first order", **settings})
 
 
 def cold_solve_ratio(s):

@@ -239,7 +239,9 @@ namespace dualcontact
         << "  " << engine->describe() << ", " << algorithm_choices.name(scene.contact.algorithm)
         << " iteration, " << condition_choices.name(scene.contact.condition)
         << " condition, stamp " << scene.stamp.shape << ", depth "
-        << format_number(scene.loading.depth) << std::endl;
+        << format_number(scene.loading.depth) << "\n  scheme " << scene.solver.scheme
+        << (scene.solver.scheme_is_automatic ? " (Solver/Scheme = automatic: the fastest for this scene)" : "")
+        << std::endl;
     if (checkpoint)
       out << "  resuming from " << checkpoint_file_name() << " at iteration " << checkpoint->iteration
           << ", depth " << format_number(checkpoint->depth) << std::endl;

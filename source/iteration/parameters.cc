@@ -44,8 +44,10 @@ namespace dualcontact
                       "[-] Cap on the iterations; reaching it is reported as "
                       "not converged.");
     const auto &schemes = scheme_registry();
-    prm.declare_entry("Scheme", "first order", Selection(schemes.selection()),
-                      "The difference scheme for p' = P{Phi} (Section 3). " +
+    prm.declare_entry("Scheme", "automatic", Selection("automatic|" + schemes.selection()),
+                      "The difference scheme for p' = P{Phi} (Section 3). automatic: the "
+                      "fastest that applies to the scene (active set without friction, "
+                      "semismooth newton for friction at rest, anderson for rolling); " +
                         schemes.documentation() +
                         ". 'fraction of stable limit' refers to the chosen "
                         "scheme's limit.");
@@ -94,6 +96,7 @@ namespace dualcontact
     monitor.divergence_factor  = prm.get_double("Divergence factor");
     monitor.oscillation_window = prm.get_integer("Oscillation window");
     scheme                     = prm.get("Scheme");
+    scheme_is_automatic        = scheme == "automatic";
     nested_start               = nested_start_choices.parse(prm.get("Nested start"));
     prm.leave_subsection();
 

@@ -3,6 +3,22 @@
 
 namespace dualcontact
 {
+  namespace
+  {
+    /**
+     * @brief What Solver/Scheme = automatic stands for: the scheme that
+     * reaches the answer with the fewest operator applications on this kind
+     * of scene (doc/benchmark_newton.md, doc/benchmark_fem.md). On rolling,
+     * the Newton step's linear solves cost as much as Anderson's whole run.
+     */
+    std::string fastest_scheme(const bool friction, const bool rolling)
+    {
+      if (!friction)
+        return "active set";
+      return rolling ? "anderson" : "semismooth newton";
+    }
+  } // namespace
+
   void SceneParameters::declare(ParameterHandler &prm)
   {
     BodyParameters::declare(prm);
@@ -25,6 +41,8 @@ namespace dualcontact
     output.parse(prm);
 
     const bool friction = contact.law->n_components() > 1;
+    if (solver.scheme_is_automatic)
+      solver.scheme = fastest_scheme(friction, loading.rolling.rolls());
     require(!friction || scheme_registry().create(solver.scheme)->handles_friction(), locate,
             "Solver/Scheme", "the scheme '" + solver.scheme + "' does not handle friction");
     require(!scheme_registry().create(solver.scheme)->needs_preconditioner() ||

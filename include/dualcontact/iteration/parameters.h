@@ -64,7 +64,8 @@ namespace dualcontact
     double          step_size; ///< rho, absolute or a fraction of the stable limit
     StepMeaning     step_meaning;
     double          initial_pressure; ///< magnitude of the uniform p^0 [S]
-    std::string     scheme; ///< a registered scheme name
+    std::string     scheme; ///< a registered scheme name ('automatic' is resolved by the scene)
+    bool            scheme_is_automatic = false; ///< the scene chose the scheme (Solver/Scheme = automatic)
     MonitorSettings monitor;
     NestedStart     nested_start; ///< whether the active set starts from coarser meshes (app/nested_start.h)
 
