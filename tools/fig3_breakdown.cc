@@ -158,7 +158,7 @@ namespace
                                      [](const IterationRecord &, const SurfaceState &) {});
     if (!r.converged)
       throw std::runtime_error("a breakdown solve did not converge: " + r.stop_reason);
-    return form->state().pressure();
+    return form->state().normal_traction();
   }
 
   /** The linearized condition's direction and gap at x, as make_contact_constraint has them. */

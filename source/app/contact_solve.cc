@@ -227,9 +227,9 @@ namespace dualcontact
       return;
     progress.update(rec);
     // The centre pressure as summary.json reports it: the pressure field's value.
-    const double centre = engine.at_centre(engine.body().pointwise_pressure(state.pressure()));
+    const double centre = engine.at_centre(engine.body().pressure_field(state.normal_traction()));
     if (history)
-      history->write(rec, outcome.load_steps, outcome.depth, 0. - centre);
+      history->write(rec, outcome.load_steps, outcome.depth, centre);
     if (profile)
       {
         try

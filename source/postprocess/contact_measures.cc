@@ -21,12 +21,12 @@ namespace dualcontact
         const double             symmetry   = context.engine.symmetry_factor();
         const double force = total_normal_force(state.traction, constraint, areas, symmetry);
         // Force and area from the nodal values; the pressure as a field.
-        const Vector<double> pressure = context.engine.body().pointwise_pressure(state.pressure());
+        const Vector<double> pressure = context.engine.body().pressure_field(state.normal_traction());
         double               max_pressure = 0, area = 0;
         double               penetration  = -std::numeric_limits<double>::infinity();
         for (unsigned int k = 0; k < state.traction.n_points(); ++k)
           {
-            max_pressure = std::max(max_pressure, -pressure[k]);
+            max_pressure = std::max(max_pressure, pressure[k]);
             if (state.sets.in_contact(k))
               {
                 area += symmetry * areas[k];
@@ -38,7 +38,7 @@ namespace dualcontact
         const double radius       = plane_strain ? 0.5 * area : std::sqrt(area / M_PI);
         summary.add("total_force", force);
         summary.add("max_pressure", max_pressure);
-        summary.add("centre_pressure", 0. - context.engine.at_centre(pressure));
+        summary.add("centre_pressure", context.engine.at_centre(pressure));
         summary.add("contact_area", area);
         summary.add("contact_radius", radius);
         summary.add("in_contact", area > 0);

@@ -18,7 +18,7 @@ namespace dualcontact
       {
         const MonitorSettings &monitor = context.scene.solver.monitor;
         const bool             local   = monitor.stopping_rule == StoppingRule::local;
-        const Vector<double>   p       = context.state.pressure();
+        const Vector<double>   p       = context.state.normal_traction();
         const double           scale   = local ? p.linfty_norm() : p.l1_norm();
         if (monitor.relative_tolerance || !context.outcome.result.converged || !(scale > 0) ||
             monitor.tolerance <= 1e-3 * scale)

@@ -93,6 +93,6 @@ namespace test
     form.initial_iterate(initial_pressure, x);
     const IterationResult r =
       run_iteration(form, *scheme, monitor, rho, x, [](const IterationRecord &, const SurfaceState &) {});
-    return {r, form.state().pressure()};
+    return {r, form.state().normal_traction()};
   }
 } // namespace test

@@ -56,8 +56,11 @@ namespace dualcontact
         v_T' / |v_c|, components 1, 2 in the contact frame [-]. */
     SurfaceField rolling_slip;
 
-    /** @brief The normal traction p (<= 0 in contact). */
-    Vector<double> pressure() const { return traction.component(0); }
+    /**
+     * @brief The normal traction p, the paper's sign (<= 0 in contact). What
+     * is reported and written is its magnitude, SurfaceOperator::pressure_field().
+     */
+    Vector<double> normal_traction() const { return traction.component(0); }
     /** @brief The normal displacement w = c . u. */
     Vector<double> normal_displacement() const { return displacement.component(0); }
   };

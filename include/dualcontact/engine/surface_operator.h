@@ -93,6 +93,19 @@ namespace dualcontact
     }
 
     /**
+     * @brief The contact pressure as every output reports it: the magnitude
+     * of the compressive pointwise_pressure() (>= 0), from the signed nodal
+     * normal tractions @p normal_traction (doc/conventions.md).
+     */
+    Vector<double> pressure_field(const Vector<double> &normal_traction) const
+    {
+      Vector<double> p = pointwise_pressure(normal_traction);
+      for (auto &v : p)
+        v = 0. - v; // 0 - v: no "-0" in the files
+      return p;
+    }
+
+    /**
      * @brief What the next maps are for: an iterate's evaluation, or the
      * image of a search direction (a scheme's line minimum), which only
      * steers the step; the driver evaluates every iterate that may end the

@@ -95,12 +95,12 @@ namespace dualcontact
             line.push_back(k);
         std::sort(line.begin(), line.end(), [&](unsigned a, unsigned b) { return p[a][0] < p[b][0]; });
         std::vector<double>  x, x3, pressure, w, gap, deformed;
-        const Vector<double> field = fem->pointwise_pressure(state.pressure());
+        const Vector<double> field = fem->pressure_field(state.normal_traction());
         for (const unsigned k : line)
           {
             x.push_back(p[k][0]);
             x3.push_back(p[k][2]);
-            pressure.push_back(0. - field[k]);
+            pressure.push_back(field[k]);
             w.push_back(state.displacement(k, 0));
             gap.push_back(c.gap[k]);
             deformed.push_back(c.gap[k] - state.displacement(k, 0));
@@ -181,9 +181,7 @@ namespace dualcontact
                                const ContactConstraint &c, const unsigned int iteration) override
       {
         const std::string stem = iteration > 0 ? iteration_stem("volume", iteration) : "volume_00";
-        Vector<double>    magnitude = fem->pointwise_pressure(state.pressure());
-        for (auto &v : magnitude)
-          v = 0. - v;
+        Vector<double>    magnitude = fem->pressure_field(state.normal_traction());
         const Vector<double> contact = state.sets.contact_indicator();
         ContactPointFields   fields{{"pressure", &magnitude}, {"initial_gap", &c.gap}, {"contact", &contact}};
         // With friction and rolling: the same names on both engines.

@@ -123,9 +123,7 @@ namespace dualcontact
                                const ContactConstraint &c, const unsigned int iteration) override
       {
         const auto     u         = op->displacement(state.traction);
-        Vector<double> magnitude = state.pressure();
-        for (auto &v : magnitude)
-          v = 0. - v;
+        Vector<double> magnitude = op->pressure_field(state.normal_traction());
         const Vector<double> contact = state.sets.contact_indicator();
         const Vector<double> deformed = deformed_gap(state, c);
         SurfaceScalarFields fields{{"pressure", &magnitude}};
@@ -216,8 +214,8 @@ namespace dualcontact
         std::vector<double> s;
         for (unsigned int i = 0; i < grid.cells_per_side(); ++i)
           s.push_back(grid.centre(grid.index(i, 0))[0]);
-        std::vector<std::pair<std::string, Vector<double>>> fields{{"pressure", state.pressure()}};
-        fields[0].second *= -1.;
+        std::vector<std::pair<std::string, Vector<double>>> fields{
+          {"pressure", op->pressure_field(state.normal_traction())}};
         // u_x, u_y only where computed (not with the normal block alone).
         for (unsigned int axis = 0; axis < 3; ++axis)
           if (u[axis].size() > 0)

@@ -117,7 +117,7 @@ int main()
     test::HalfSpaceProblem plain(32, "paraboloid", Condition::normal_gap, depth, G, nu);
     auto                   form = plain.form(Algorithm::primal);
     const auto             reference = test::solve(*form);
-    Vector<double>         diff      = o.state.pressure();
+    Vector<double>         diff      = o.state.normal_traction();
     diff -= reference.pressure;
     std::cout << "f = 0: max |p - p_frictionless| = " << diff.linfty_norm() << std::endl;
     CHECK(diff.linfty_norm() < 1e-7 * reference.pressure.linfty_norm());

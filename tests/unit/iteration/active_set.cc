@@ -135,7 +135,7 @@ namespace
     form->initial_iterate(1., x);
     const auto r = run_iteration(*form, *scheme, monitor, 0., x,
                                  [](const IterationRecord &, const SurfaceState &) {});
-    return {r,          form->state().pressure(), body.loose_solves, body.wrong_moves, body.sets,
+    return {r,          form->state().normal_traction(), body.loose_solves, body.wrong_moves, body.sets,
             body.moved_back, body.loose_after_move_back};
   }
 } // namespace

@@ -30,7 +30,7 @@ int main()
         const auto r = run_iteration(*form, *scheme, monitor, 0., x,
                                      [](const IterationRecord &, const SurfaceState &) {});
         const unsigned applications = s.body->n_applications - applied_before;
-        Vector<double> diff         = form->state().pressure();
+        Vector<double> diff         = form->state().normal_traction();
         diff -= plain.pressure;
         std::cout << shape << ", " << algorithm_choices.name(algorithm) << ": first order "
                   << plain.result.iterations << " iterations, conjugate gradient " << r.iterations

@@ -63,9 +63,9 @@ int main()
         auto             form      = s.form(algorithm);
         const Run        evaluated = run(s, *form, scheme, true);
         const Run        linear    = run(s, *form, scheme, false);
-        Vector<double>   diff      = linear.state.pressure();
-        diff -= evaluated.state.pressure();
-        const double scale = evaluated.state.pressure().linfty_norm();
+        Vector<double>   diff      = linear.state.normal_traction();
+        diff -= evaluated.state.normal_traction();
+        const double scale = evaluated.state.normal_traction().linfty_norm();
         std::cout << scheme << ", " << algorithm_choices.name(algorithm) << ": "
                   << linear.result.iterations << " iterations, " << linear.applications
                   << " applications against " << evaluated.result.iterations << " and "

@@ -23,7 +23,7 @@ int main()
     ConvergenceMonitor    monitor(test::tight_settings(), scheme->monotone());
     const IterationResult r =
       run_iteration(*primal, *scheme, monitor, rho, x, [](const IterationRecord &, const SurfaceState &) {});
-    return DepthSolve{-primal->state().pressure().mean_value() * s.grid.side() * s.grid.side(), r};
+    return DepthSolve{-primal->state().normal_traction().mean_value() * s.grid.side() * s.grid.side(), r};
   };
   const ForceControlResult f = find_depth_for_force(target, 1e-6, 50, 0.01, at);
   const auto hertz = ClosedForms::hertz_from_force(R, target, ClosedForms::contact_modulus(G, nu));
