@@ -123,9 +123,9 @@ def pinned_cases():
 
 
 def write_reference(case, output):
-    full = summary_file.load(os.path.join(output, "summary.json"))
     with open(os.path.join(output, "summary.json")) as f:
-        solution = json.load(f)["solution"]
+        nested = json.load(f)
+    full, solution = summary_file.flatten(nested), nested["solution"]
     path = reference_path(case)
     tolerance = DEFAULT_TOLERANCE
     if os.path.exists(path):  # a case's own tolerance survives regeneration

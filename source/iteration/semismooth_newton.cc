@@ -117,9 +117,10 @@ namespace dualcontact
                   "the semismooth Newton step for Coulomb friction (Alart-Curnier, "
                   "in active-set form): each iteration sorts the points into "
                   "separated, stick and slip and solves the problem linearised on "
-                  "those sets by GMRES, preconditioned by the body's approximate "
-                  "stiffness; ends when the sets repeat; no step estimate; with or "
-                  "without friction, steady rolling included",
+                  "those sets by GMRES, preconditioned by [B]'s circulant inverse on "
+                  "the half-space and by the diagonal on a finite body; ends when the "
+                  "sets repeat; no step estimate; primal form, with or without "
+                  "friction, steady rolling included",
                   [] { return std::make_unique<SemismoothNewton>(); },
                   {}});
   }

@@ -7,9 +7,9 @@ namespace dualcontact
   {
     /**
      * @brief What Solver/Scheme = automatic stands for: the scheme that
-     * reaches the answer with the fewest operator applications on this kind
-     * of scene (doc/benchmark_newton.md, doc/benchmark_fem.md). On rolling,
-     * the Newton step's linear solves cost as much as Anderson's whole run.
+     * reaches the answer in the least time on this kind of scene
+     * (doc/benchmark_newton.md, doc/scaling_counts.md). On rolling, the
+     * Newton step's linear solves cost as much as Anderson's whole run.
      */
     std::string fastest_scheme(const bool friction, const bool rolling)
     {
@@ -43,9 +43,11 @@ namespace dualcontact
     const bool friction = contact.law->n_components() > 1;
     if (solver.scheme_is_automatic)
       solver.scheme = fastest_scheme(friction, loading.rolling.rolls());
-    require(!friction || scheme_registry().create(solver.scheme)->handles_friction(), locate,
+    // Asked what it can do; the run makes its own.
+    const std::unique_ptr<Scheme> scheme = scheme_registry().create(solver.scheme);
+    require(!friction || scheme->handles_friction(), locate,
             "Solver/Scheme", "the scheme '" + solver.scheme + "' does not handle friction");
-    require(!scheme_registry().create(solver.scheme)->needs_preconditioner() ||
+    require(!scheme->needs_preconditioner() ||
               body.engine == Engine::half_space ||
               (contact.algorithm == Algorithm::dual && body.fe.dimension == 3),
             locate, "Solver/Scheme",
@@ -57,7 +59,7 @@ namespace dualcontact
               "' needs the primal algorithm (the dual form prescribes the normal "
               "displacement only)");
     require(contact.algorithm == Algorithm::primal ||
-              scheme_registry().create(solver.scheme)->handles_dual(),
+              scheme->handles_dual(),
             locate, "Solver/Scheme",
             "the scheme '" + solver.scheme +
               "' steps the primal form only (use Contact/Algorithm = primal, or 'active set' "
@@ -82,7 +84,7 @@ namespace dualcontact
     require(!rolling.rolls() || !loading.has_tangential_shift(), locate, "Loading/Rolling/Mode",
             "rolling and a tangential shift cannot be combined in one run");
     require(!rolling.rolls() || rolling.method != RollingMethod::direct ||
-              scheme_registry().create(solver.scheme)->handles_unsymmetric(),
+              scheme->handles_unsymmetric(),
             locate, "Solver/Scheme",
             "the scheme '" + solver.scheme +
               "' needs a symmetric operator; steady rolling solved directly is not "
