@@ -15,11 +15,13 @@ tests/answers/<group>/<case>.json and compared with every run.
 What is pinned: every value of summary.json's "solution" section (force,
 peak and centre pressure, contact, stick and slip areas, tangential forces,
 creepages) to the reference's relative tolerance, and the iteration count
-within a band. A value near zero is compared against the largest pinned
+within a band; for a sweep, the same values of every point in sweep.csv
+(as "point_3.total_force"). A value near zero is compared against the largest pinned
 value of its own unit, so that round-off in a value that is zero by symmetry
 does not count.
 """
 import argparse
+import csv
 import json
 import math
 import os
@@ -90,6 +92,25 @@ def compare(summary, reference):
     return lines, failed
 
 
+def sweep_answers(output, solution_keys):
+    """Each sweep point's values of the solution section, as point_<n>.<key>."""
+    path = os.path.join(output, "sweep.csv")
+    if not os.path.exists(path):
+        return {}
+    values = {}
+    with open(path) as f:
+        for row in csv.DictReader(f):
+            for key in solution_keys:
+                if row.get(key, "") != "":
+                    values[f"point_{row['point']}.{key}"] = float(row[key])
+    return values
+
+
+def unit_key(key):
+    """The summary key a pinned key stands for: point_3.total_force is a total_force."""
+    return key.split(".", 1)[1] if key.startswith("point_") else key
+
+
 def check(case, output):
     path = reference_path(case)
     if not os.path.exists(path):
@@ -99,6 +120,7 @@ def check(case, output):
     with open(path) as f:
         reference = json.load(f)
     summary = summary_file.load(os.path.join(output, "summary.json"))
+    summary.update(sweep_answers(output, {unit_key(k) for k in reference["answer"]}))
     lines, failed = compare(summary, reference)
     print(f"{case}: the run in {output} against {os.path.relpath(path, TOP)}")
     for line in lines:
@@ -131,9 +153,12 @@ def write_reference(case, output):
     if os.path.exists(path):  # a case's own tolerance survives regeneration
         with open(path) as f:
             tolerance = json.load(f)["tolerance"]
-    units = {key: full["units"][key] for key in solution if key in full.get("units", {})}
+    answer = dict(solution)
+    answer.update(sweep_answers(output, [k for k, v in solution.items() if not isinstance(v, bool)]))
+    units = {key: full["units"][unit_key(key)] for key in answer
+             if unit_key(key) in full.get("units", {})}
     reference = {"case": case, "tolerance": tolerance, "iterations": full["iterations"],
-                 "answer": solution, "units": units}
+                 "answer": answer, "units": units}
     os.makedirs(os.path.dirname(path), exist_ok=True)
     temporary = path + ".new"
     with open(temporary, "w") as f:

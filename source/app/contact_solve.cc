@@ -49,29 +49,14 @@ namespace dualcontact
   {
     {
       dealii::TimerOutput::Scope scope(timer, "contact solve");
+      const bool                 warm = solved_before;
+      solved_before                   = true;
       try
         {
-          if (first_contact && !resumed)
-            if (auto guess = first_contact(constraint.gap, engine.body().point_areas(), outcome))
-              form->expect_contact(std::move(*guess));
-          // The step-size estimate solves too: inside, so a failed solve is reported.
-          outcome.step = first_step();
-          if (!resumed || resumed->stage == SolveStage::normal)
-            {
-              if (scene.loading.mode == LoadingMode::force)
-                outcome.result = hold_force(resumed ? resumed->depth : scene.loading.depth,
-                                            resumed ? resumed->load_steps : 1, false);
-              else
-                outcome.result = solve_at_depth(outcome.depth, resumed ? resumed->load_steps : 1).iteration;
-            }
+          if (warm)
+            solve_from_last_answer();
           else
-            {
-              // Resumed past the normal stage: it converged before the
-              // checkpoint. The step in progress then is done again, and
-              // counts once: the count before it.
-              outcome.load_steps       = resumed->load_steps - 1;
-              outcome.result.converged = true;
-            }
+            solve_first();
           if (scene.loading.has_tangential_shift() && outcome.result.converged)
             shift_tangentially(resumed && resumed->stage == SolveStage::tangential ? resumed->stage_step : 1);
           if (scene.loading.rolling.rolls() && outcome.result.converged)
@@ -87,7 +72,7 @@ namespace dualcontact
           outcome.result.stop_reason = std::string("linear solver failed: ") + e.what();
         }
     }
-    if (history && history->failed())
+    if (history && history->failed() && outcome.files_complete)
       {
         outcome.files_complete = false;
         outcome.warnings.push_back({"output_incomplete", "history.csv could not be written whole (disk full?): "
@@ -95,6 +80,51 @@ namespace dualcontact
       }
     outcome.iterations            = next_iteration > 0 ? next_iteration - 1 : 0;
     outcome.contact_solve_seconds = section_seconds(timer, "contact solve");
+  }
+
+  void ContactSolve::solve_first()
+  {
+    if (first_contact && !resumed)
+      if (auto guess = first_contact(constraint.gap, engine.body().point_areas(), outcome))
+        form->expect_contact(std::move(*guess));
+    // The step-size estimate solves too: inside, so a failed solve is reported.
+    outcome.step = first_step();
+    if (!resumed || resumed->stage == SolveStage::normal)
+      {
+        if (scene.loading.mode == LoadingMode::force)
+          outcome.result = hold_force(resumed ? resumed->depth : scene.loading.depth,
+                                      resumed ? resumed->load_steps : 1, false);
+        else
+          outcome.result = solve_at_depth(outcome.depth, resumed ? resumed->load_steps : 1).iteration;
+      }
+    else
+      {
+        // Resumed past the normal stage: it converged before the
+        // checkpoint. The step in progress then is done again, and
+        // counts once: the count before it.
+        outcome.load_steps       = resumed->load_steps - 1;
+        outcome.result.converged = true;
+      }
+  }
+
+  // The scene's load has moved (a sweep's next point): from the last answer,
+  // with its step rho. A rolling scene goes straight to its steady state,
+  // which holds the depth or force itself; the normal stage would solve the
+  // last point's rolling problem once more.
+  void ContactSolve::solve_from_last_answer()
+  {
+    const auto &loading = scene.loading;
+    if (loading.rolling.rolls())
+      {
+        if (loading.mode == LoadingMode::depth)
+          outcome.depth = loading.depth;
+        outcome.result.converged = true;
+        return;
+      }
+    if (loading.mode == LoadingMode::force)
+      outcome.result = hold_force(outcome.depth, outcome.load_steps + 1, false);
+    else
+      outcome.result = solve_at_depth(loading.depth, outcome.load_steps + 1).iteration;
   }
 
   double ContactSolve::first_step()
@@ -256,7 +286,7 @@ namespace dualcontact
       return;
     try
       {
-        const std::string file = engine.write_fields(directory, state, constraint, iteration);
+        const std::string file = engine.write_fields(directory, state, constraint, field_label_of_iteration(iteration));
         outcome.field_files.emplace_back(iteration, file);
       }
     catch (const OutputError &e)

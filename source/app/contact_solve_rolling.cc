@@ -26,6 +26,7 @@ namespace dualcontact
       {
         march_to_steady_state();
         outcome.longitudinal_creepage = rolling->longitudinal_creepage();
+        outcome.creepage_updates      = 0; // a sweep's free point before this one had some
         return;
       }
     // The first secant step from Kalker's linear slope, dF_x/dxi = -G c^2 C11

@@ -4,6 +4,7 @@
 #include <dualcontact/app/nested_start.h>
 #include <dualcontact/app/run_scene.h>
 #include <dualcontact/app/screen_log.h>
+#include <dualcontact/app/sweep.h>
 #include <dualcontact/base/version.h>
 #include <dualcontact/engine/engine.h>
 #include <dualcontact/postprocess/postprocessor.h>
@@ -221,6 +222,9 @@ namespace dualcontact
     std::optional<ScreenLog>   log;
     // Read before anything is written, so that a run that cannot resume leaves the directory as it was.
     const bool                resuming = !cl.resume_directory.empty();
+    require(!resuming || !scene.loading.sweep.active(), locate, "Loading/Sweep/Quantity",
+            "a sweep does not resume (--resume): sweep.csv holds the points solved; run the "
+            "rest as a sweep of their own");
     std::optional<Checkpoint> checkpoint;
     if (resuming)
       checkpoint = read_checkpoint(dir + "/" + checkpoint_file_name());
@@ -239,29 +243,35 @@ namespace dualcontact
         << "  " << engine->describe() << ", " << algorithm_choices.name(scene.contact.algorithm)
         << " iteration, " << condition_choices.name(scene.contact.condition)
         << " condition, stamp " << scene.stamp.shape << ", depth "
-        << format_number(scene.loading.depth) << "\n  scheme " << scene.solver.scheme
+        << format_number(scene.loading.sweep.active() ? at_first_point(scene).loading.depth : scene.loading.depth)
+        << "\n  scheme " << scene.solver.scheme
         << (scene.solver.scheme_is_automatic ? " (Solver/Scheme = automatic: the fastest for this scene)" : "")
         << std::endl;
     if (checkpoint)
       out << "  resuming from " << checkpoint_file_name() << " at iteration " << checkpoint->iteration
           << ", depth " << format_number(checkpoint->depth) << std::endl;
-    ContactSolve solve(scene, *engine, *stamp, dir, root, std::cout, checkpoint);
+    // A sweep changes the load of this copy from point to point; the solve reads it.
+    SceneParameters current = at_first_point(scene);
+    ContactSolve solve(current, *engine, *stamp, dir, root, std::cout, checkpoint);
     const NestedStartContext nested{cl.scene_file, *stamp, comm, locate, std::cout, root};
-    if (nested_start_applies(scene) && !checkpoint)
-      solve.guess_first_contact(nested_start(nested, scene));
-    solve.run(timer);
+    if (nested_start_applies(current) && !checkpoint)
+      solve.guess_first_contact(nested_start(nested, current));
+    if (scene.loading.sweep.active())
+      run_sweep({solve, current, *engine, *stamp, dir, root, comm, timer});
+    else
+      solve.run(timer);
     // A converged run needs no checkpoint; one left would resume a finished run.
     if (root && solve.outcome.result.converged)
       std::filesystem::remove(dir + "/" + checkpoint_file_name());
     solve.outcome.started = started;
 
     const SurfaceState state = solve.final_state();
-    const RunContext   context{scene,           *engine, *stamp, state, solve.final_constraint(),
+    const RunContext   context{current,         *engine, *stamp, state, solve.final_constraint(),
                                solve.outcome,   dir,     root,   comm};
     const std::vector<std::string> lines = write_results(context, cl, output_complete);
 
     const IterationResult &result = solve.outcome.result;
-    if (scene.loading.mode == LoadingMode::force)
+    if (current.loading.mode == LoadingMode::force)
       out << "  depth found " << format_number(solve.outcome.depth) << " after "
           << solve.outcome.load_steps << " load steps\n";
     out << "  " << (result.converged ? "converged" : "NOT converged") << " after "

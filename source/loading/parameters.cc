@@ -38,6 +38,7 @@ namespace dualcontact
                       "sticking point moves with the stamp, a slipping one carries "
                       "the friction bound.");
     RollingParameters::declare(prm);
+    SweepParameters::declare(prm);
     prm.leave_subsection();
   }
 
@@ -53,10 +54,12 @@ namespace dualcontact
     tangential_shift[1] = prm.get_double("Tangential shift x2");
     tangential_steps    = prm.get_integer("Tangential steps");
     rolling.parse(prm, locate);
+    sweep.parse(prm, locate);
     prm.leave_subsection();
     require(mode != LoadingMode::force || force > 0, locate, "Loading/Force",
             "must be > 0 when Mode = force");
     require(mode != LoadingMode::force || force_tolerance > 0, locate, "Loading/Force tolerance",
             "must be > 0 when Mode = force");
+    sweep.check(*this, locate);
   }
 } // namespace dualcontact

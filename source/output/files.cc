@@ -136,8 +136,8 @@ namespace dualcontact
     static const std::regex ours(
       "(history\\.csv|log\\.txt|parameters\\.prm|input\\.(prm|json)|summary\\.json|"
       "profile_(final|across|iteration_[0-9]+)\\.csv|surface(_points\\.csv|\\.vtu)|"
-      "surface_iteration_[0-9]+\\.vtu|fields\\.pvd|checkpoint\\.txt|"
-      "volume_(iteration_)?[0-9]+(\\.[0-9]+\\.vtu|\\.pvtu))");
+      "surface_(iteration|point)_[0-9]+\\.vtu|fields\\.pvd|checkpoint\\.txt|sweep\\.(csv|svg)|"
+      "volume_(iteration_|point_)?[0-9]+(\\.[0-9]+\\.vtu|\\.pvtu))");
     unsigned int    removed = 0;
     std::error_code error;
     for (const auto &entry : std::filesystem::directory_iterator(directory, error))
@@ -148,11 +148,29 @@ namespace dualcontact
     return removed;
   }
 
+  namespace
+  {
+    std::string numbered(const std::string &word, const unsigned int n)
+    {
+      std::ostringstream name;
+      name << word << "_" << std::setw(4) << std::setfill('0') << n;
+      return name.str();
+    }
+  } // namespace
+
   std::string iteration_stem(const std::string &prefix, const unsigned int n)
   {
-    std::ostringstream name;
-    name << prefix << "_iteration_" << std::setw(4) << std::setfill('0') << n;
-    return name.str();
+    return prefix + "_" + field_label_of_iteration(n);
+  }
+
+  std::string field_label_of_iteration(const unsigned int n)
+  {
+    return numbered("iteration", n);
+  }
+
+  std::string field_label_of_sweep_point(const unsigned int n)
+  {
+    return numbered("point", n);
   }
 
   void write_pvd_record(const std::string &path, const std::vector<std::pair<double, std::string>> &files)

@@ -101,6 +101,12 @@ namespace dualcontact
       {"kalker_c22", "reference", "[-]", "Kalker's C22 at the scene's nu"},
       {"kalker_c23", "reference", "[-]", "Kalker's C23 (spin) at the scene's nu"},
 
+      {"sweep_quantity", "sweep", "text", "Loading/Sweep/Quantity: the entry stepped through"},
+      {"sweep_values", "sweep", "count", "the values Loading/Sweep/Values lists"},
+      {"sweep_points_solved", "sweep", "count", "the points solved (all, unless one did not converge); the other sections hold the last"},
+      {"sweep_table", "sweep", "text", "the table of the points, a row each: sweep.csv"},
+      {"sweep_plot", "sweep", "text", "their curve, force over depth or creep force over creepage: sweep.svg"},
+
       {"setup_seconds", "timings", "[s]", "FEM: mesh, dofs and constraints"},
       {"assembly_seconds", "timings", "[s]", "FEM: matrices and preconditioners"},
       {"solve_seconds", "timings", "[s]", "FEM: all elastic solves"},
@@ -123,6 +129,7 @@ namespace dualcontact
       {"solver", "how the iteration went"},
       {"solution", "the answer, in the conventions of doc/conventions.md (magnitudes positive)"},
       {"reference", "closed forms for the scene, where one applies, and the errors against them"},
+      {"sweep", "a sweep's points (Loading/Sweep): how many, and the files that hold them"},
       {"timings", "wall times and memory (these differ from run to run; never compare them as results)"},
     };
     return sections;

@@ -5,11 +5,41 @@ namespace dualcontact
 {
   namespace
   {
+    /** A sweep's points before the last, by the value swept. */
+    std::vector<std::pair<double, std::string>> sweep_files(const RunOutcome &outcome)
+    {
+      std::vector<std::pair<double, std::string>> files;
+      for (const auto &point : outcome.sweep_points)
+        if (!point.field_file.empty())
+          files.emplace_back(point.value, point.field_file);
+      return files;
+    }
+
+    /** The value of the swept entry at the final state (the point last solved for). */
+    double swept_value(const RunContext &context)
+    {
+      const LoadingParameters &loading = context.scene.loading;
+      switch (loading.sweep.quantity)
+        {
+          case SweepQuantity::force:
+            return loading.force;
+          case SweepQuantity::longitudinal_creepage:
+            return context.outcome.longitudinal_creepage; // found, for free rolling
+          case SweepQuantity::lateral_creepage:
+            return loading.rolling.lateral_creepage;
+          case SweepQuantity::spin_creepage:
+            return loading.rolling.spin_creepage;
+          default:
+            return loading.depth;
+        }
+    }
+
     /**
      * The engine's field files for ParaView, unless the run failed in a
      * solve, and fields.pvd listing them with those of the iterations
      * written during the solve, by iteration number (the final fields at
-     * the last one). A run whose solve failed lists the iterates it wrote.
+     * the last one); in a sweep, its points' files by the value swept.
+     * A run whose solve failed lists the iterates it wrote.
      */
     class Fields : public Postprocessor
     {
@@ -18,12 +48,14 @@ namespace dualcontact
       {
         if (!context.scene.output.write_vtu || !(context.engine.fields_on_every_rank() || context.root))
           return {};
-        std::vector<std::pair<double, std::string>> files = context.outcome.field_files;
+        const bool sweep = context.scene.loading.sweep.active();
+        std::vector<std::pair<double, std::string>> files = sweep ? sweep_files(context.outcome) :
+                                                                    context.outcome.field_files;
         if (context.outcome.failure.empty())
           {
             // An iterate written at the last iteration is the final state: list it once.
-            const double last = context.outcome.iterations;
-            if (!files.empty() && files.back().first >= last)
+            const double last = sweep ? swept_value(context) : context.outcome.iterations;
+            if (!sweep && !files.empty() && files.back().first >= last)
               files.pop_back();
             files.emplace_back(last, context.engine.write_fields(context.directory, context.state,
                                                                  context.constraint));

@@ -14,6 +14,7 @@
   X(model_warnings)                   \
   X(profiles)                         \
   X(fields)                           \
+  X(sweep)                            \
   X(run_info)                         \
   X(spectrum)
 
@@ -29,6 +30,16 @@ namespace dualcontact
 #define DUALCONTACT_ADD(name) list.push_back(make_##name());
     DUALCONTACT_POSTPROCESSORS(DUALCONTACT_ADD)
 #undef DUALCONTACT_ADD
+    return list;
+  }
+
+  std::vector<std::unique_ptr<Postprocessor>> make_answer_postprocessors()
+  {
+    std::vector<std::unique_ptr<Postprocessor>> list;
+    list.push_back(make_contact_measures());
+    list.push_back(make_closed_form_comparison());
+    list.push_back(make_friction());
+    list.push_back(make_rolling());
     return list;
   }
 

@@ -49,7 +49,12 @@ namespace dualcontact
       const Vector<double> &gap, const Vector<double> &areas, RunOutcome &)>;
     void guess_first_contact(ContactGuess source) { first_contact = std::move(source); }
 
-    /** @brief Solve, catching a failed linear solve into the outcome. */
+    /**
+     * @brief Solve, catching a failed linear solve into the outcome. Called
+     * again after the scene's load has changed (a sweep's next point), it
+     * solves from the last answer, with the step rho it found; the
+     * outcome's counts go on from the last.
+     */
     void run(dealii::TimerOutput &timer);
 
     /** @brief The final state; zeros if a solve failed before the first one existed. */
@@ -87,6 +92,11 @@ namespace dualcontact
     /** The step rho: the checkpoint's, the scene's, or its fraction of the estimated stable limit (with progress lines). */
     double first_step();
     void resume_from(const Checkpoint &checkpoint);
+    bool solved_before = false; ///< run() has been called: the next call starts from its answer
+    /** The normal stage of the first run(): from the nested start or the checkpoint. */
+    void solve_first();
+    /** The normal stage of a later run(), at the scene's new load. */
+    void solve_from_last_answer();
 
     /** One inner iteration at approach @p depth, counted as load step @p step. */
     DepthSolve solve_at_depth(double depth, unsigned int step);

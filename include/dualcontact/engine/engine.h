@@ -78,15 +78,16 @@ namespace dualcontact
 
     /**
      * @brief Field files for ParaView (rank 0 or all ranks, as the engine
-     * needs): the final fields, or with @p iteration > 0 those of that
-     * iterate. Returns the name, within @p directory, of the file ParaView
+     * needs): the final fields, or with a @p label (field_label_of_iteration(),
+     * field_label_of_sweep_point()) those of that iterate or sweep point,
+     * named after it. Returns the name, within @p directory, of the file ParaView
      * opens (the .vtu, or the .pvtu record of the pieces), for fields.pvd.
      * Field names are the same in both engines: pressure, initial_gap,
      * contact, displacement (a vector where all its components are known).
      */
     virtual std::string write_fields(const std::string &directory, const SurfaceState &state,
                                      const ContactConstraint &constraint,
-                                     unsigned int iteration = 0) = 0;
+                                     const std::string &label = "") = 0;
 
     /** @brief True when every rank writes its piece of the fields. */
     virtual bool fields_on_every_rank() const { return false; }

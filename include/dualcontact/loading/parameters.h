@@ -10,6 +10,7 @@
 #include <dualcontact/base/choice.h>
 #include <dualcontact/base/input_error.h>
 #include <dualcontact/loading/rolling.h>
+#include <dualcontact/loading/sweep.h>
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -33,6 +34,7 @@ namespace dualcontact
     double       tangential_shift[2]; ///< rigid tangential motion of the stamp after the normal load [L]
     unsigned int tangential_steps; ///< equal increments it is applied in
     RollingParameters rolling; ///< steady rolling after the normal load (subsection Rolling)
+    SweepParameters   sweep; ///< a list of loads solved one after another (subsection Sweep)
 
     bool has_tangential_shift() const { return tangential_shift[0] != 0 || tangential_shift[1] != 0; }
 

@@ -64,6 +64,12 @@ namespace dualcontact
   /** @brief "profile_iteration_0005": the name of a file of iteration @p n, without extension. */
   std::string iteration_stem(const std::string &prefix, unsigned int n);
 
+  /** @brief "iteration_0005": what names the field files of iteration @p n. */
+  std::string field_label_of_iteration(unsigned int n);
+
+  /** @brief "point_0003": what names the field files of a sweep's point @p n (from 1). */
+  std::string field_label_of_sweep_point(unsigned int n);
+
   /**
    * @brief fields.pvd, the record ParaView opens to step through the field
    * files written: pairs of (iteration, file name within the directory).

@@ -25,6 +25,8 @@ namespace dualcontact
     const Value &get(const std::string &key) const;
     double       number(const std::string &key) const { return std::get<double>(get(key)); }
     void         write_json(std::ostream &out) const;
+    /** @brief Every key and value, in the order added. */
+    const std::vector<std::pair<std::string, Value>> &items() const { return entries; }
 
     struct Warning
     {

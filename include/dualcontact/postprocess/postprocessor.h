@@ -21,6 +21,17 @@
 
 namespace dualcontact
 {
+  /** @brief One solved point of a sweep (Loading/Sweep). */
+  struct SweepPoint
+  {
+    double       value = 0; ///< of the swept entry (the creepage found, for free rolling)
+    bool         free_rolling = false;
+    unsigned int iterations = 0; ///< the point's share of the run's iterations
+    /** The numbers summary.json would hold for this point, by key. */
+    std::vector<std::pair<std::string, double>> measures;
+    std::string  field_file; ///< within the output directory; empty if none was written
+  };
+
   /** @brief How the contact solve went. */
   struct RunOutcome
   {
@@ -40,6 +51,7 @@ namespace dualcontact
     std::vector<std::pair<std::string, std::string>> warnings;
     /** Field files written at iterations (Output/Field iterations): (iteration, file). */
     std::vector<std::pair<double, std::string>> field_files;
+    std::vector<SweepPoint> sweep_points; ///< a sweep's points solved, in order
     bool            files_complete = true; ///< false if a file written during the solve (history, profiles) could not be
     std::chrono::steady_clock::time_point started; ///< when the run began
   };
@@ -75,6 +87,13 @@ namespace dualcontact
 
   /** @brief Every postprocessor, in the order their lines appear. */
   std::vector<std::unique_ptr<Postprocessor>> make_postprocessors();
+
+  /**
+   * @brief Those that measure the answer (summary.json's solution section
+   * and its closed-form references), and write no file: what a sweep
+   * records of each point.
+   */
+  std::vector<std::unique_ptr<Postprocessor>> make_answer_postprocessors();
 
   /** @brief @p v with @p digits significant digits, as the screen shows numbers. */
   std::string format_number(double v, int digits = 6);

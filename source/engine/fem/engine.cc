@@ -178,9 +178,9 @@ namespace dualcontact
       }
 
       std::string write_fields(const std::string &dir, const SurfaceState &state,
-                               const ContactConstraint &c, const unsigned int iteration) override
+                               const ContactConstraint &c, const std::string &label) override
       {
-        const std::string stem = iteration > 0 ? iteration_stem("volume", iteration) : "volume_00";
+        const std::string stem = label.empty() ? "volume_00" : "volume_" + label;
         Vector<double>    magnitude = fem->pressure_field(state.normal_traction());
         const Vector<double> contact = state.sets.contact_indicator();
         ContactPointFields   fields{{"pressure", &magnitude}, {"initial_gap", &c.gap}, {"contact", &contact}};

@@ -120,7 +120,7 @@ namespace dualcontact
       }
 
       std::string write_fields(const std::string &dir, const SurfaceState &state,
-                               const ContactConstraint &c, const unsigned int iteration) override
+                               const ContactConstraint &c, const std::string &label) override
       {
         const auto     u         = op->displacement(state.traction);
         Vector<double> magnitude = op->pressure_field(state.normal_traction());
@@ -151,7 +151,7 @@ namespace dualcontact
             slip = FrictionFields::in_global_frame(state.rolling_slip, c.direction, 1);
             vectors.push_back({"slip", {{&slip[0], &slip[1], &slip[2]}}});
           }
-        const std::string name = (iteration > 0 ? iteration_stem("surface", iteration) : "surface") + ".vtu";
+        const std::string name = (label.empty() ? "surface" : "surface_" + label) + ".vtu";
         write_surface_vtu(dir + "/" + name, grid, fields, vectors);
         return name;
       }
