@@ -103,6 +103,12 @@ add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/dualcontact.1
                    COMMENT "The manual page dualcontact.1")
 add_custom_target(manual_page ALL DEPENDS ${CMAKE_BINARY_DIR}/dualcontact.1)
 install(FILES ${CMAKE_BINARY_DIR}/dualcontact.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# The Python package (doc/python.md), where Debian's Python looks under a
+# prefix, and the path of the program installed with it, for it to run.
+install(DIRECTORY python/dualcontact DESTINATION lib/python3/dist-packages
+        PATTERN __pycache__ EXCLUDE)
+install(CODE "file(WRITE \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/lib/python3/dist-packages/dualcontact/_installed_program\"
+                \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}/dualcontact\\n\")")
 
 enable_testing()
 add_subdirectory(tests)

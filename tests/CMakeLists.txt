@@ -16,6 +16,8 @@ find_program(MPIEXEC_PROGRAM NAMES mpirun mpiexec)
 set(DC $<TARGET_FILE:dualcontact>)
 set(CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/output)
 set(MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+# The checks import the Python package (python/dualcontact) and run this build's program.
+set(TEST_ENV "${MPI_ENV};PYTHONPATH=${PROJECT_SOURCE_DIR}/python;DUALCONTACT=$<TARGET_FILE:dualcontact>")
 
 # --- Unit tests -------------------------------------------------------------
 file(GLOB_RECURSE unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cc)
@@ -54,7 +56,7 @@ function(add_run name status)
   endforeach()
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${args} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
   # A check that cannot run on this machine (no tmpfs mount) says SKIPPED.
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPI_ENV}"
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${TEST_ENV}"
                        SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endfunction()
 
@@ -183,6 +185,12 @@ add_test(NAME install/depth_study
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/output/install)
 set_tests_properties(install/depth_study PROPERTIES ENVIRONMENT "${MPI_ENV}")
+
+# The Python package against this build's program (doc/python.md).
+add_test(NAME python/module
+         COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_python_module.py
+                 ${PROJECT_SOURCE_DIR}/prm/ball_halfspace.prm ${CMAKE_CURRENT_BINARY_DIR}/output/python_module)
+set_tests_properties(python/module PROPERTIES ENVIRONMENT "${TEST_ENV}")
 
 # The longest tests first. Without a timing history (a fresh clone, as on
 # CI) ctest starts tests in the order written, and the study tests above

@@ -16,13 +16,14 @@
       the two runs' sweep.csv agree, every number to TOLERANCE relative
       (of its column's largest value), as on 1 and 2 MPI ranks.
 """
-import csv
 import os
 import re
 import shutil
 import subprocess
 import sys
 import xml.etree.ElementTree as ElementTree
+
+import dualcontact
 
 failures = []
 
@@ -34,8 +35,7 @@ def expect(ok, message):
 
 
 def rows(directory):
-    with open(os.path.join(directory, "sweep.csv")) as f:
-        return [{k: float(v) if v != "" else None for k, v in row.items()} for row in csv.DictReader(f)]
+    return dualcontact.Result(directory).sweep
 
 
 def values_of(scene):
@@ -49,14 +49,9 @@ def values_of(scene):
 
 def alone(dc, scene, directory, settings):
     """The scene solved at one load, without the sweep; its summary."""
-    arguments = [dc, scene, "--output", directory, "--set", "Loading/Sweep/Quantity=none",
-                 "--set", "Loading/Sweep/Values="]
-    for s in settings:
-        arguments += ["--set", s]
-    subprocess.run(arguments, check=True, stdout=subprocess.DEVNULL)
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-    import summary_file
-    return summary_file.load(os.path.join(directory, "summary.json"))
+    os.environ["DUALCONTACT"] = dc
+    settings = dict(settings, **{"Loading/Sweep/Quantity": "none", "Loading/Sweep/Values": ""})
+    return dualcontact.run(scene, settings, output=directory).summary
 
 
 def same_answer(row, summary, keys, tolerance, what):
@@ -100,7 +95,7 @@ def check_load(directory, dc, scene):
     expect(all(a < b for a, b in zip(depths, depths[1:])), "the approach rises with the force")
     check_pvd_and_plot(directory, forces)
     for p in (2, len(r) - 1):
-        summary = alone(dc, scene, directory + f"_alone_{p + 1}", [f"Loading/Force={forces[p]}"])
+        summary = alone(dc, scene, directory + f"_alone_{p + 1}", {"Loading/Force": forces[p]})
         same_answer(r[p], summary, ("total_force", "max_pressure", "contact_area"), 1e-6, f"force {forces[p]}")
         same_answer(r[p], summary, ("depth",), 1e-5, f"force {forces[p]}")
     check_no_resume(dc, directory)
@@ -125,7 +120,7 @@ def check_creep(directory, dc, scene):
     check_pvd_and_plot(directory, [row["longitudinal_creepage"] for row in r])
     p = len(r) // 2
     xi = r[p]["longitudinal_creepage"]
-    summary = alone(dc, scene, directory + f"_alone_{p + 1}", [f"Loading/Rolling/Longitudinal creepage={xi}"])
+    summary = alone(dc, scene, directory + f"_alone_{p + 1}", {"Loading/Rolling/Longitudinal creepage": xi})
     same_answer(r[p], summary, ("tangential_force_x", "total_force", "stick_area"), 1e-5, f"creepage {xi}")
 
 

@@ -22,6 +22,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(TOP, "python"))  # the package, from the source tree
+import dualcontact  # noqa: E402
 SCENES = ["hertz_load_curve", "kalker_creep_curve"]
 ENTRY = {"force": "Loading/Force", "depth": "Loading/Depth",
          "longitudinal creepage": "Loading/Rolling/Longitudinal creepage",
@@ -43,8 +45,7 @@ def timed(command):
 
 
 def iterations(directory):
-    text = open(os.path.join(directory, "summary.json")).read()
-    return int(re.search(r'"iterations":\s*(\d+)', text).group(1))
+    return int(dualcontact.load_summary(directory)["iterations"])
 
 
 def one_by_one(dc, scene, quantity, values, out):

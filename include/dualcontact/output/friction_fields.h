@@ -44,7 +44,8 @@ namespace dualcontact
      * @brief A field of the contact frame (components @p first to 2 of
      * @p field at each point, frame of @p directions) as x1, x2, x3
      * components: the traction the stamp exerts on the body (first = 0),
-     * the slip (first = 1), as vectors for ParaView's glyphs.
+     * the slip (first = 1), as vectors for ParaView's glyphs. A field of the
+     * normal component only gives that component along the direction.
      */
     static std::array<Vector<double>, 3> in_global_frame(const SurfaceField                  &field,
                                                          const std::vector<dealii::Tensor<1, 3>> &directions,
@@ -56,7 +57,7 @@ namespace dualcontact
       for (unsigned int k = 0; k < field.n_points(); ++k)
         {
           const auto frame = contact_frame(directions[k]);
-          for (unsigned int j = first; j < 3; ++j)
+          for (unsigned int j = first; j < field.n_components(); ++j)
             for (unsigned int d = 0; d < 3; ++d)
               xyz[d][k] += field(k, j) * frame[j][d];
         }

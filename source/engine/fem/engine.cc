@@ -187,7 +187,17 @@ namespace dualcontact
         // With friction and rolling: the same names on both engines.
         const FrictionFields friction(state);
         friction.append_to(fields);
-        fem->write_fields(dir, stem, fields);
+        // As vectors in x1, x2, x3: the traction the stamp exerts (its
+        // normal part too), and the slip when rolling.
+        const auto          traction = FrictionFields::in_global_frame(state.traction, c.direction, 0);
+        ContactPointVectors vectors{{"traction", {{&traction[0], &traction[1], &traction[2]}}}};
+        std::array<Vector<double>, 3> slip;
+        if (state.rolling_slip.n_points() == state.traction.n_points() && state.rolling_slip.n_components() == 3)
+          {
+            slip = FrictionFields::in_global_frame(state.rolling_slip, c.direction, 1);
+            vectors.push_back({"slip", {{&slip[0], &slip[1], &slip[2]}}});
+          }
+        fem->write_fields(dir, stem, fields, vectors);
         return stem + ".pvtu";
       }
       bool fields_on_every_rank() const override { return true; }

@@ -6,6 +6,9 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/data_postprocessor.h>
+
+#include <list>
 
 namespace dualcontact
 {
@@ -65,13 +68,12 @@ namespace dualcontact
       std::vector<TrilinosWrappers::MPI::Vector> ghosted; ///< one per field, in its order
     };
 
-    /** The stress tensor's components, then the von Mises stress, at the cell centres. */
+    /** The von Mises stress at each cell's centre. */
     template <int dim>
-    std::vector<Vector<float>> cell_stresses(const FemDiscretization<dim>        &space,
-                                             const TrilinosWrappers::MPI::Vector &solution)
+    Vector<float> cell_von_mises(const FemDiscretization<dim>        &space,
+                                 const TrilinosWrappers::MPI::Vector &solution)
     {
-      const unsigned int          n_cells = space.tria->n_active_cells();
-      std::vector<Vector<float>>  fields(dim * (dim + 1) / 2 + 1, Vector<float>(n_cells));
+      Vector<float>               von_mises(space.tria->n_active_cells());
       const Quadrature<dim>       midpoint = space.cell_quadrature(1);
       FEValues<dim>               fv(*space.mapping, space.fe, midpoint, update_gradients);
       std::vector<Tensor<2, dim>> grad(1);
@@ -80,28 +82,115 @@ namespace dualcontact
           {
             fv.reinit(cell);
             fv[FEValuesExtractors::Vector(0)].get_function_gradients(solution, grad);
-            const SymmetricTensor<2, dim> s   = stress(grad[0], space.shear_modulus, space.poisson_ratio);
-            const SymmetricTensor<2, dim> dev = deviator(s);
-            const unsigned                c   = cell->active_cell_index();
-            unsigned                      k   = 0;
-            for (unsigned i = 0; i < dim; ++i)
-              for (unsigned j = i; j < dim; ++j)
-                fields[k++][c] = s[i][j];
-            fields[k][c] = std::sqrt(1.5 * (dev * dev));
+            const SymmetricTensor<2, dim> dev = deviator(stress(grad[0], space.shear_modulus, space.poisson_ratio));
+            von_mises[cell->active_cell_index()] = std::sqrt(1.5 * (dev * dev));
           }
-      return fields;
+      return von_mises;
+    }
+
+    /**
+     * Each cell's mean divergence of @p solution, by active cell index: the
+     * volumetric strain a mean-dilatation (B-bar) body's stress is made of.
+     */
+    template <int dim>
+    Vector<double> cell_mean_divergence(const FemDiscretization<dim>        &space,
+                                        const TrilinosWrappers::MPI::Vector &solution)
+    {
+      Vector<double>        mean(space.tria->n_active_cells());
+      const Quadrature<dim> quadrature = space.cell_quadrature(space.fe.degree + 1);
+      FEValues<dim>         fv(*space.mapping, space.fe, quadrature, update_gradients | update_JxW_values);
+      std::vector<double>   divergence(quadrature.size());
+      for (const auto &cell : space.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            fv.reinit(cell);
+            fv[FEValuesExtractors::Vector(0)].get_function_divergences(solution, divergence);
+            double integral = 0, volume = 0;
+            for (unsigned int q = 0; q < quadrature.size(); ++q)
+              integral += divergence[q] * fv.JxW(q), volume += fv.JxW(q);
+            mean[cell->active_cell_index()] = integral / volume;
+          }
+      return mean;
+    }
+
+    /**
+     * The stress tensor at every output point, from the displacement's
+     * gradient there; on a mean-dilatation body with the cell's mean
+     * divergence in its volumetric part, as the stiffness has it.
+     */
+    template <int dim>
+    class StressTensor : public DataPostprocessorTensor<dim>
+    {
+    public:
+      StressTensor(const FemDiscretization<dim> &space, const TrilinosWrappers::MPI::Vector &solution)
+        : DataPostprocessorTensor<dim>("stress", update_gradients)
+        , shear_modulus(space.shear_modulus)
+        , poisson_ratio(space.poisson_ratio)
+        , lambda(2 * shear_modulus * poisson_ratio / (1 - 2 * poisson_ratio))
+      {
+        if (space.mean_dilatation)
+          mean_divergence = cell_mean_divergence(space, solution);
+      }
+
+      void evaluate_vector_field(const DataPostprocessorInputs::Vector<dim> &input,
+                                 std::vector<Vector<double>> &computed) const override
+      {
+        for (unsigned int q = 0; q < input.solution_gradients.size(); ++q)
+          {
+            Tensor<2, dim> grad;
+            for (unsigned int d = 0; d < dim; ++d)
+              grad[d] = input.solution_gradients[q][d];
+            SymmetricTensor<2, dim> s = stress(grad, shear_modulus, poisson_ratio);
+            if (mean_divergence.size() > 0)
+              s += lambda * (mean_divergence[input.template get_cell<dim>()->active_cell_index()] - trace(grad)) *
+                   unit_symmetric_tensor<dim>();
+            for (unsigned int d = 0; d < dim; ++d)
+              for (unsigned int e = 0; e < dim; ++e)
+                computed[q][Tensor<2, dim>::component_to_unrolled_index(TableIndices<2>(d, e))] = s[d][e];
+          }
+      }
+
+    private:
+      const double   shear_modulus, poisson_ratio, lambda;
+      Vector<double> mean_divergence; ///< by active cell index; empty unless B-bar
+    };
+
+    /**
+     * Each contact vector as a field of the displacement's layout: its
+     * components at the S_c nodes' dofs (x1, x3 in plane strain), zero
+     * elsewhere, ghosted for the output.
+     */
+    template <int dim>
+    TrilinosWrappers::MPI::Vector as_nodal_vector(const FemDiscretization<dim>        &space,
+                                                  const ContactSurface<dim>           &surface,
+                                                  const TrilinosWrappers::MPI::Vector &layout,
+                                                  const std::array<const Vector<double> *, 3> &xyz)
+    {
+      const IndexSet &owned = layout.locally_owned_elements();
+      IndexSet        relevant;
+      DoFTools::extract_locally_relevant_dofs(space.dof_handler, relevant);
+      TrilinosWrappers::MPI::Vector values(owned, space.comm);
+      for (const auto &[k, node] : surface.relevant_nodes())
+        for (unsigned int d = 0; d < dim; ++d)
+          if (owned.is_element(node.dofs[d]))
+            values[node.dofs[d]] = (*xyz[dim == 3 ? d : (d == 0 ? 0 : 2)])[k];
+      values.compress(VectorOperation::insert);
+      TrilinosWrappers::MPI::Vector ghosted(owned, relevant, space.comm);
+      ghosted = values;
+      return ghosted;
     }
   } // namespace
 
   template <int dim>
   void write_volume_fields(const FemDiscretization<dim> &space, const ContactSurface<dim> &surface,
                            const TrilinosWrappers::MPI::Vector &solution,
-                           const ContactPointFields &fields, const std::string &directory,
-                           const std::string &stem)
+                           const ContactPointFields &fields, const ContactPointVectors &vectors,
+                           const std::string &directory, const std::string &stem)
   {
     const ScalarContactFields<dim> contact(space, surface, fields);
-    // Cell data: the stress of Q1 is discontinuous anyway.
-    const std::vector<Vector<float>> stresses = cell_stresses(space, solution);
+    const Vector<float>            von_mises = cell_von_mises(space, solution);
+    const StressTensor<dim>        stress_tensor(space, solution);
+    std::list<TrilinosWrappers::MPI::Vector> nodal_vectors; // DataOut keeps references
     Vector<float>                    subdomain(space.tria->n_active_cells());
     subdomain = space.tria->locally_owned_subdomain();
 
@@ -111,13 +200,17 @@ namespace dualcontact
     std::vector<DataComponentInterpretation::DataComponentInterpretation> kinds(
       dim, DataComponentInterpretation::component_is_part_of_vector);
     data_out.add_data_vector(solution, names, DataOut<dim>::type_dof_data, kinds);
+    data_out.add_data_vector(solution, stress_tensor);
     for (unsigned f = 0; f < fields.size(); ++f)
       data_out.add_data_vector(contact.dofs, contact.ghosted[f], fields[f].first);
-    data_out.add_data_vector(stresses.back(), "von_mises");
-    unsigned k = 0;
-    for (unsigned i = 0; i < dim; ++i)
-      for (unsigned j = i; j < dim; ++j)
-        data_out.add_data_vector(stresses[k++], "stress_" + std::to_string(i + 1) + std::to_string(j + 1));
+    for (const auto &[name, xyz] : vectors)
+      {
+        nodal_vectors.push_back(as_nodal_vector(space, surface, solution, xyz));
+        data_out.add_data_vector(nodal_vectors.back(), std::vector<std::string>(dim, name),
+                                 DataOut<dim>::type_dof_data, kinds);
+      }
+    // Cell data: the stress of Q1 is discontinuous anyway.
+    data_out.add_data_vector(von_mises, "von_mises");
     data_out.add_data_vector(subdomain, "subdomain");
     data_out.build_patches(*space.mapping, space.fe.degree);
     // Each rank its piece, rank 0 the record; each file whole or not at all.
@@ -136,8 +229,10 @@ namespace dualcontact
 
   template void write_volume_fields<2>(const FemDiscretization<2> &, const ContactSurface<2> &,
                                        const TrilinosWrappers::MPI::Vector &,
-                                       const ContactPointFields &, const std::string &, const std::string &);
+                                       const ContactPointFields &, const ContactPointVectors &,
+                                       const std::string &, const std::string &);
   template void write_volume_fields<3>(const FemDiscretization<3> &, const ContactSurface<3> &,
                                        const TrilinosWrappers::MPI::Vector &,
-                                       const ContactPointFields &, const std::string &, const std::string &);
+                                       const ContactPointFields &, const ContactPointVectors &,
+                                       const std::string &, const std::string &);
 } // namespace dualcontact

@@ -217,9 +217,10 @@ namespace dualcontact
 
   template <int dim>
   void FemSurfaceOperator<dim>::write_fields(const std::string &directory, const std::string &stem,
-                                             const ContactPointFields &fields) const
+                                             const ContactPointFields  &fields,
+                                             const ContactPointVectors &vectors) const
   {
-    write_volume_fields(space, contact_surface, last_solution, fields, directory, stem);
+    write_volume_fields(space, contact_surface, last_solution, fields, vectors, directory, stem);
   }
 
   template <int dim>

@@ -140,12 +140,10 @@ namespace dualcontact
         // With friction and rolling: the same names on both engines.
         const FrictionFields friction(state);
         friction.append_to(fields);
-        std::array<Vector<double>, 3> traction, slip;
-        if (state.traction.n_components() == 3)
-          {
-            traction = FrictionFields::in_global_frame(state.traction, c.direction, 0);
-            vectors.push_back({"traction", {{&traction[0], &traction[1], &traction[2]}}});
-          }
+        // The traction the stamp exerts, as a vector (its normal part alone without friction).
+        std::array<Vector<double>, 3> slip;
+        const auto traction = FrictionFields::in_global_frame(state.traction, c.direction, 0);
+        vectors.push_back({"traction", {{&traction[0], &traction[1], &traction[2]}}});
         if (state.rolling_slip.n_points() == state.traction.n_points() && state.rolling_slip.n_components() == 3)
           {
             slip = FrictionFields::in_global_frame(state.rolling_slip, c.direction, 1);

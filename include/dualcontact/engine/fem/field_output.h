@@ -2,15 +2,18 @@
 
 /**
  * @file
- * @brief The FEM body's fields for ParaView: displacement, stress components
- * and von Mises stress, and the contact fields on S_c; one .vtu per rank and
- * a .pvtu record, each file whole or not at all.
+ * @brief The FEM body's fields for ParaView: the displacement, the stress
+ * tensor (at every output point, from the displacement's gradient) and the
+ * von Mises stress (per cell), and the contact fields on S_c, scalars and
+ * vectors; one .vtu per rank and a .pvtu record, each file whole or not at
+ * all.
  */
 
 #include <dualcontact/engine/fem/contact_surface.h>
 
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,9 +28,17 @@ namespace dualcontact
    */
   using ContactPointFields = std::vector<std::pair<std::string, const dealii::Vector<double> *>>;
 
+  /**
+   * @brief Named vectors on the contact points, by their x1, x2, x3
+   * components (the traction the stamp exerts, the rolling slip), written
+   * as the body's vector fields are (x1, x3 in plane strain); zero off S_c.
+   */
+  using ContactPointVectors =
+    std::vector<std::pair<std::string, std::array<const dealii::Vector<double> *, 3>>>;
+
   template <int dim>
   void write_volume_fields(const FemDiscretization<dim> &space, const ContactSurface<dim> &surface,
                            const dealii::TrilinosWrappers::MPI::Vector &solution,
-                           const ContactPointFields &fields, const std::string &directory,
-                           const std::string &stem);
+                           const ContactPointFields &fields, const ContactPointVectors &vectors,
+                           const std::string &directory, const std::string &stem);
 } // namespace dualcontact

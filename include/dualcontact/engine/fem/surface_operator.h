@@ -71,9 +71,9 @@ namespace dualcontact
     const Vector<double> &point_areas() const override { return contact_surface.areas(); }
     Vector<double>        pointwise_pressure(const Vector<double> &nodal) const override;
 
-    /** @brief Volume fields of the last solve and @p fields on S_c as @p stem.pvtu and its pieces. */
+    /** @brief Volume fields of the last solve, and @p fields and @p vectors on S_c, as @p stem.pvtu and its pieces. */
     void write_fields(const std::string &directory, const std::string &stem,
-                      const ContactPointFields &fields) const;
+                      const ContactPointFields &fields, const ContactPointVectors &vectors) const;
 
     dealii::types::global_dof_index n_dofs() const { return space.dof_handler.n_dofs(); }
     const SolveStatistics          &statistics() const { return stats; }
