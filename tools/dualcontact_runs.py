@@ -1,50 +1,37 @@
-"""Running dualcontact from the tools: one scene, --set overrides, a fresh
-output directory; returns the summary (and the final profile). Also the
-tools' one Richardson extrapolation."""
+"""Running dualcontact from the tools, through the Python package
+(python/dualcontact): one scene of prm/, --set overrides, a fresh output
+directory; returns the summary (and the final profile). Also the tools'
+one Richardson extrapolation."""
 import csv
-import json
 import math
 import os
-import subprocess
-import tempfile
-import summary_file  # noqa: E402
+
+import summary_file  # noqa: F401 (puts the Python package on the path)
+import dualcontact
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+mpirun = dualcontact.runner.mpirun
 
 
-def mpirun(ranks):
-    """mpirun on @p ranks ranks. --oversubscribe only for more ranks than cores:
-    with it Open MPI neither binds the ranks to cores nor lets a waiting rank
-    spin, it yields the core, and every exchange then waits on the scheduler
-    (on this 2-core machine the 107,811-dof step-42 scene took 2.3-2.8 s inside
-    dualcontact on 2 ranks with it, 1.6-2.0 s without)."""
-    return ["mpirun", "-np", str(ranks)] + (["--oversubscribe"] if ranks > (os.cpu_count() or 1) else [])
+def _show(line):
+    """A study's run may take minutes: the run's description (its size), its
+    progress lines and the line that ends the iteration go on to the
+    screen, indented under the study's own lines."""
+    text = line.strip()
+    if text.startswith(("iteration ", "converged after", "NOT converged", "nested start")) or " iteration, " in text:
+        print("    " + text, flush=True)
 
 
 def run(build, scene, settings, ranks=1, profile=False):
-    """Run prm/SCENE with the {entry: value} overrides (VTU output off)."""
-    out = tempfile.mkdtemp()
-    cmd = [os.path.join(build, "dualcontact"), "--output", out,
-           "--set", "Output/Write VTU=false"]
-    for key, value in settings.items():
-        cmd += ["--set", f"{key}={value}"]
-    cmd.append(os.path.join(TOP, "prm", scene))
-    if ranks > 1:
-        cmd = mpirun(ranks) + cmd
-    # A study's run may take minutes: the run's description (its size), its
-    # progress lines and the line that ends the iteration go on to the
-    # screen, indented under the study's own lines.
-    with subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True) as child:
-        for line in child.stdout:
-            text = line.strip()
-            if text.startswith(("iteration ", "converged after", "NOT converged", "nested start")) or " iteration, " in text:
-                print("    " + text, flush=True)
-    if child.returncode != 0:
-        raise subprocess.CalledProcessError(child.returncode, cmd)
-    summary = summary_file.load(os.path.join(out, "summary.json"))
+    """Run prm/SCENE with the {entry: value} overrides (VTU output off) by
+    the Python package; the summary (and the final profile's rows)."""
+    os.environ["DUALCONTACT"] = os.path.join(build, "dualcontact")
+    result = dualcontact.run(os.path.join(TOP, "prm", scene), dict({"Output/Write VTU": False}, **settings),
+                             ranks=ranks, on_line=_show)
+    summary = result.summary
     if not profile:
         return summary
-    with open(os.path.join(out, "profile_final.csv")) as f:
+    with open(result.file("profile_final.csv")) as f:
         return summary, list(csv.DictReader(f))
 
 

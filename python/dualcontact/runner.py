@@ -42,25 +42,42 @@ def _text(value):
     return str(value)
 
 
-def run(scene, settings=None, output=None, ranks=1, quiet=True, check=True, extra=()):
+def mpirun(ranks):
+    """mpirun on @p ranks ranks; --oversubscribe only for more ranks than
+    cores (with it Open MPI lets a waiting rank yield its core, and every
+    exchange then waits on the scheduler)."""
+    return ["mpirun", "-np", str(ranks)] + (["--oversubscribe"] if ranks > (os.cpu_count() or 1) else [])
+
+
+def run(scene, settings=None, output=None, ranks=1, quiet=True, check=True, extra=(), on_line=None):
     """Run the scene file @p scene with the {"Section/Entry": value} overrides
     @p settings (lists become comma-separated) into @p output (a fresh
     temporary directory if None) on @p ranks MPI ranks. Returns a Result.
     With @p check, a run that does not converge or is refused raises
-    RunError; without, the Result carries the exit status."""
+    RunError; without, the Result carries the exit status. @p on_line, if
+    given, is called with each screen line as the run prints it (a long
+    run's progress); else the screen is shown unless @p quiet."""
     output = output or tempfile.mkdtemp(prefix="dualcontact_")
     command = [executable(), "--output", output]
     for key, value in (settings or {}).items():
         command += ["--set", f"{key}={_text(value)}"]
     command += list(extra) + [scene]
     if ranks > 1:
-        command = ["mpirun", "-np", str(ranks)] + (["--oversubscribe"] if ranks > (os.cpu_count() or 1) else []) \
-            + command
-    done = subprocess.run(command, stdout=subprocess.DEVNULL if quiet else None, stderr=subprocess.PIPE,
-                          text=True)
-    result = Result(output, done.returncode)
-    if check and done.returncode != 0:
-        raise RunError(f"dualcontact exited with status {done.returncode}: {done.stderr.strip()}", result)
+        command = mpirun(ranks) + command
+    with tempfile.TemporaryFile(mode="w+") as errors:
+        if on_line:
+            with subprocess.Popen(command, stdout=subprocess.PIPE, stderr=errors, text=True) as child:
+                for line in child.stdout:
+                    on_line(line.rstrip("\n"))
+            status = child.returncode
+        else:
+            status = subprocess.run(command, stdout=subprocess.DEVNULL if quiet else None,
+                                    stderr=errors).returncode
+        errors.seek(0)
+        message = errors.read().strip()
+    result = Result(output, status)
+    if check and status != 0:
+        raise RunError(f"dualcontact exited with status {status}: {message}", result)
     return result
 
 
