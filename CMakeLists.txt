@@ -38,8 +38,8 @@ if(GIT_FOUND)
     set(DUALCONTACT_GIT_REVISION "${_revision}")
   endif()
 endif()
-# A generated header read by source/base/version.cc alone, so a new revision
-# recompiles that one file.
+# A generated header read by source/base/version.cc and the launcher alone,
+# so a new revision recompiles those two files.
 configure_file(${PROJECT_SOURCE_DIR}/source/base/version_config.h.in
                ${CMAKE_BINARY_DIR}/generated/version_config.h @ONLY)
 
@@ -67,7 +67,7 @@ set_target_properties(dualcontact_solver PROPERTIES OUTPUT_NAME dualcontact-solv
 target_link_libraries(dualcontact_solver dualcontact_lib)
 deal_ii_setup_target(dualcontact_solver)
 add_executable(dualcontact app/launcher.cc)
-target_include_directories(dualcontact PRIVATE include)
+target_include_directories(dualcontact PRIVATE include ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(dualcontact dualcontact_solver)
 
 # A study program on the library (doc/fig3_breakdown.md), built and tested

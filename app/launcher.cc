@@ -14,9 +14,18 @@
  * The process stays the same one (exec): its id, signals, exit status and
  * MPI environment are the solver's. A glibc.malloc.hugetlb the user set
  * (0 turns huge pages off) is left as it is.
+ *
+ * `dualcontact --version` and `dualcontact --help` alone are answered here,
+ * with the solver's own text (base/startup_text.h; the versions as the
+ * build configured them, not from the libraries), in a millisecond instead of the
+ * second the solver's libraries and MPI take to start. Under mpirun only
+ * the first rank prints, as the solver does.
  */
 
 #include <dualcontact/base/input_error.h> // ExitCode only
+#include <dualcontact/base/startup_text.h>
+
+#include "version_config.h"
 
 #include <cerrno>
 #include <climits>
@@ -52,10 +61,37 @@ namespace
     value += std::string(tunable) + "=1";
     setenv("GLIBC_TUNABLES", value.c_str(), 1);
   }
+
+  /** Whether this process is a rank other than the first of an MPI job (Open MPI, MPICH). */
+  bool later_rank()
+  {
+    for (const char *name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK"})
+      if (const char *rank = std::getenv(name))
+        return std::strcmp(rank, "0") != 0;
+    return false;
+  }
+
+  /** --version or --help as the only argument: answered without the solver. */
+  bool answered_here(const int argc, char **argv)
+  {
+    if (argc != 2 || (std::strcmp(argv[1], "--version") != 0 && std::strcmp(argv[1], "--help") != 0))
+      return false;
+    if (later_rank())
+      return true;
+    if (std::strcmp(argv[1], "--help") == 0)
+      std::fputs(dualcontact::usage_text(), stdout);
+    else
+      std::printf("%s\n", dualcontact::version_line_of(DUALCONTACT_VERSION, DUALCONTACT_GIT_REVISION,
+                                                       DUALCONTACT_DEALII_VERSION, DUALCONTACT_TRILINOS_VERSION)
+                            .c_str());
+    return true;
+  }
 } // namespace
 
-int main(int, char **argv)
+int main(int argc, char **argv)
 {
+  if (answered_here(argc, argv))
+    return dualcontact::ExitCode::converged;
   ask_for_huge_pages();
   const std::string solver = own_directory() + "/dualcontact-solver";
   execv(solver.c_str(), argv);

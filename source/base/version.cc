@@ -1,3 +1,4 @@
+#include <dualcontact/base/startup_text.h>
 #include <dualcontact/base/version.h>
 
 #include "version_config.h"
@@ -18,7 +19,6 @@ namespace dualcontact
   std::string version_line()
   {
     const BuildInfo &b = build_info();
-    return "dualcontact " + b.version + " (git " + b.git_revision + "), deal.II " +
-           b.dealii_version + ", Trilinos " + b.trilinos_version;
+    return version_line_of(b.version, b.git_revision, b.dealii_version, b.trilinos_version);
   }
 } // namespace dualcontact
