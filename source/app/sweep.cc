@@ -1,6 +1,7 @@
 #include <dualcontact/app/sweep.h>
 #include <dualcontact/output/files.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -10,10 +11,9 @@ namespace dualcontact
 {
   namespace
   {
-    /** What the answer postprocessors say of the state just solved: its numbers. */
-    std::vector<std::pair<std::string, double>> measure(const SweepRun &run)
+    /** What the answer postprocessors say of @p state, the one just solved: its numbers. */
+    std::vector<std::pair<std::string, double>> measure(const SweepRun &run, const SurfaceState &state)
     {
-      const SurfaceState state = run.solve.final_state();
       const RunContext   context{run.scene, run.engine,    run.stamp, state,
                                  run.solve.final_constraint(),         run.solve.outcome,
                                  run.directory,                        run.root,
@@ -86,7 +86,8 @@ namespace dualcontact
         if (!outcome.result.converged || !outcome.failure.empty())
           return; // the point's answer is not one: the run reports why
         SweepPoint point;
-        point.measures     = measure(run);
+        const SurfaceState state = run.solve.final_state(); // the rolling slip computed once
+        point.measures     = measure(run, state);
         point.free_rolling = sweep.values[p].free_rolling;
         point.value        = solved_value(sweep.values[p], point.measures);
         point.iterations   = outcome.iterations - before;
@@ -99,7 +100,7 @@ namespace dualcontact
         if (!last && run.scene.output.write_vtu && (run.root || run.engine.fields_on_every_rank()))
           try
             {
-              point.field_file = run.engine.write_fields(run.directory, run.solve.final_state(),
+              point.field_file = run.engine.write_fields(run.directory, state,
                                                          run.solve.final_constraint(),
                                                          field_label_of_sweep_point(p + 1));
             }

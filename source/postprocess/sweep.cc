@@ -2,6 +2,7 @@
 #include <dualcontact/output/svg_plot.h>
 #include <dualcontact/postprocess/postprocessor.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace dualcontact
