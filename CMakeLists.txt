@@ -70,9 +70,9 @@ add_executable(dualcontact app/launcher.cc)
 target_include_directories(dualcontact PRIVATE include ${CMAKE_BINARY_DIR}/generated)
 add_dependencies(dualcontact dualcontact_solver)
 
-# A study program on the library (doc/fig3_breakdown.md), built and tested
+# A study program on the library (benchmarks/fig3_breakdown/README.md), built and tested
 # with the rest so it cannot rot.
-add_executable(fig3_breakdown tools/fig3_breakdown.cc)
+add_executable(fig3_breakdown benchmarks/fig3_breakdown/fig3_breakdown.cc)
 target_link_libraries(fig3_breakdown dualcontact_lib)
 deal_ii_setup_target(fig3_breakdown)
 

@@ -3,8 +3,10 @@
 #   make test   build (if needed) and run the whole test suite
 BUILD ?= build
 JOBS  ?= 2
+# The studies import the Python package from the source tree.
+STUDY = PYTHONPATH=$(CURDIR)/python /usr/bin/python3
 
-.PHONY: all setup build run test benchmark benchmark-fem benchmark-step42 benchmark-rolling benchmark-newton verify paper-example figures pin-answers clean
+.PHONY: all setup build run test docs benchmark-defaults benchmark benchmark-fem benchmark-step42 benchmark-rolling benchmark-newton verify paper-example figures pin-answers clean
 
 all: run
 
@@ -24,31 +26,39 @@ test: build
 # Rewrite the pinned answers (tests/answers/) from fresh runs: only on
 # purpose, saying in the commit why they moved. CASES="scene/x cli/y" limits it.
 pin-answers: build
-	/usr/bin/python3 tests/answers.py pin --build $(BUILD) $(CASES)
+	$(STUDY) tests/answers.py pin --build $(BUILD) $(CASES)
+
+# The reference pages made from the program (doc/parameters.md, the schema
+# block of doc/summary.md); a test fails while they are stale.
+docs: build
+	/usr/bin/python3 tools/make_reference_docs.py $(BUILD)/dualcontact
+
+benchmark-defaults: build
+	$(STUDY) benchmarks/defaults/run.py $(BUILD)
 
 benchmark: build
-	/usr/bin/python3 tools/benchmark_halfspace.py $(BUILD)
+	$(STUDY) benchmarks/halfspace/run.py $(BUILD)
 
 benchmark-fem: build
-	/usr/bin/python3 tools/benchmark_fem.py $(BUILD)
+	$(STUDY) benchmarks/fem/run.py $(BUILD)
 
 benchmark-step42: build
-	/usr/bin/python3 tools/benchmark_step42.py $(BUILD)
+	$(STUDY) benchmarks/step42/run.py $(BUILD)
 
 benchmark-rolling: build
-	/usr/bin/python3 tools/rolling_study.py $(BUILD)
+	$(STUDY) benchmarks/rolling/run.py $(BUILD)
 
 benchmark-newton: build
-	/usr/bin/python3 tools/benchmark_newton.py $(BUILD) --fem
+	$(STUDY) benchmarks/newton/run.py $(BUILD) --fem
 
 verify: build
-	/usr/bin/python3 tools/verify_fem.py $(BUILD)
+	$(STUDY) benchmarks/verification/run.py $(BUILD)
 
 paper-example: build
-	/usr/bin/python3 tools/paper_example.py $(BUILD)
+	$(STUDY) benchmarks/paper_example/run.py $(BUILD)
 
 figures: build
-	./tools/make_figures.sh $(BUILD)
+	./benchmarks/paper_example/make_figures.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD) output

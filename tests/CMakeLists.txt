@@ -144,7 +144,7 @@ foreach(case ${pinned_cases})
   add_test(NAME answer/${case}
            COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/answers.py check ${case}
                    --output ${CLI_OUT}/${case})
-  set_tests_properties(answer/${case} PROPERTIES FIXTURES_REQUIRED ${fixture})
+  set_tests_properties(answer/${case} PROPERTIES FIXTURES_REQUIRED ${fixture} ENVIRONMENT "${TEST_ENV}")
 endforeach()
 
 # --- summary.json's document is the program's schema --------------------------
@@ -152,33 +152,38 @@ add_test(NAME doc/summary_schema
          COMMAND ${PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_summary_schema.py
                  --doc ${PROJECT_SOURCE_DIR}/doc/summary.md --program ${DC})
 
+# --- The reference pages are the program's own: doc/parameters.md and the
+# schema block of doc/summary.md (make docs regenerates them).
+add_test(NAME doc/reference_current
+         COMMAND ${PYTHON3} ${PROJECT_SOURCE_DIR}/tools/make_reference_docs.py $<TARGET_FILE:dualcontact> --check)
+
 # --- The layout's limits: no library file over 400 lines, no function over 80
 add_test(NAME style/lengths COMMAND ${PYTHON3} ${PROJECT_SOURCE_DIR}/tools/function_lengths.py)
 
-# --- The study programs and recipes in tools/ ----------------------------------
+# --- The study programs and recipes in benchmarks/ -------------------------------
 # The Fig. 3 breakdown checks that its own combination is dualcontact's.
-add_test(NAME tools/fig3_breakdown COMMAND fig3_breakdown 16)
+add_test(NAME benchmarks/fig3_breakdown COMMAND fig3_breakdown 16)
 # The accuracy-target recipe (doc/accuracy.md) on two scenes it was not tuned
 # on: the elliptic stamp on the half-space, and a plane-strain FEM body under
 # a paraboloid with Q1 elements (the prm's cylinder has a sphere and Q2);
 # each against a reference two levels finer.
-add_test(NAME tools/accuracy_target_elliptic
-         COMMAND ${PYTHON3} ${PROJECT_SOURCE_DIR}/tools/accuracy_target.py
+add_test(NAME benchmarks/accuracy_target_elliptic
+         COMMAND ${PYTHON3} ${PROJECT_SOURCE_DIR}/benchmarks/tradeoff/accuracy_target.py
                  ${PROJECT_SOURCE_DIR}/prm/elliptic_expression.prm --target 0.001
                  --build $<TARGET_FILE_DIR:dualcontact> --verify finer)
-add_test(NAME tools/accuracy_target_plane_strain
-         COMMAND ${PYTHON3} ${PROJECT_SOURCE_DIR}/tools/accuracy_target.py
+add_test(NAME benchmarks/accuracy_target_plane_strain
+         COMMAND ${PYTHON3} ${PROJECT_SOURCE_DIR}/benchmarks/tradeoff/accuracy_target.py
                  ${PROJECT_SOURCE_DIR}/prm/cylinder_plane_strain.prm --target 0.003
                  --set Stamp/Shape=paraboloid --set Stamp/Radius=2 --set Loading/Depth=0.02
                  --set "Material/Poisson ratio=0.2" --set "Body/Finite element/Degree=1"
                  --build $<TARGET_FILE_DIR:dualcontact> --verify finer)
 # The effect of nu < 0.5 on Cattaneo-Mindlin (doc/friction.md): the study's
 # claims on a coarse grid.
-add_test(NAME tools/cattaneo_poisson_check
-         COMMAND ${PYTHON3} ${PROJECT_SOURCE_DIR}/tools/cattaneo_poisson_study.py
+add_test(NAME benchmarks/cattaneo_poisson_check
+         COMMAND ${PYTHON3} ${PROJECT_SOURCE_DIR}/benchmarks/cattaneo_poisson/run.py
                  $<TARGET_FILE_DIR:dualcontact> --cells 32 --check)
-set_tests_properties(tools/accuracy_target_elliptic tools/accuracy_target_plane_strain
-                     PROPERTIES ENVIRONMENT "${MPI_ENV}")
+set_tests_properties(benchmarks/accuracy_target_elliptic benchmarks/accuracy_target_plane_strain
+                     benchmarks/cattaneo_poisson_check PROPERTIES ENVIRONMENT "${TEST_ENV}")
 
 # Installed as a library: the package, and a program of one's own built on it.
 add_test(NAME install/depth_study
@@ -195,8 +200,8 @@ set_tests_properties(python/module PROPERTIES ENVIRONMENT "${TEST_ENV}")
 # The longest tests first. Without a timing history (a fresh clone, as on
 # CI) ctest starts tests in the order written, and the study tests above
 # come last: one of minutes started last holds up the end of the run.
-set_tests_properties(tools/accuracy_target_plane_strain scene/rolling_block cli/tet_ranks_2
+set_tests_properties(benchmarks/accuracy_target_plane_strain scene/rolling_block cli/tet_ranks_2
                      cli/fem_cattaneo_two_ranks cli/tet_ranks_1 scene/cattaneo_strip
-                     cli/fem_ranks_2_gmsh_plate scene/tet_block tools/cattaneo_poisson_check
+                     cli/fem_ranks_2_gmsh_plate scene/tet_block benchmarks/cattaneo_poisson_check
                      cli/fuzz_scenes install/depth_study
                      PROPERTIES COST 1000)

@@ -30,8 +30,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(HERE)
-sys.path.insert(0, os.path.join(TOP, "tools"))
-import summary_file  # noqa: E402
+import dualcontact
 
 DEFAULT_TOLERANCE = 1e-7
 # A value is measured against max(|reference|, this fraction of the largest
@@ -119,7 +118,7 @@ def check(case, output):
         return 1
     with open(path) as f:
         reference = json.load(f)
-    summary = summary_file.load(os.path.join(output, "summary.json"))
+    summary = dualcontact.load_summary(os.path.join(output, "summary.json"))
     summary.update(sweep_answers(output, {unit_key(k) for k in reference["answer"]}))
     lines, failed = compare(summary, reference)
     print(f"{case}: the run in {output} against {os.path.relpath(path, TOP)}")
@@ -147,7 +146,7 @@ def pinned_cases():
 def write_reference(case, output):
     with open(os.path.join(output, "summary.json")) as f:
         nested = json.load(f)
-    full, solution = summary_file.flatten(nested), nested["solution"]
+    full, solution = dualcontact.results.flatten(nested), nested["solution"]
     path = reference_path(case)
     tolerance = DEFAULT_TOLERANCE
     if os.path.exists(path):  # a case's own tolerance survives regeneration

@@ -25,14 +25,13 @@ the volume files and the profile.
 import csv
 import os
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-import summary_file  # noqa: E402
-from carter import carter_distribution_errors  # noqa: E402
+import dualcontact
+from dualcontact.carter import carter_distribution_errors  # noqa: E402
 
 
 
 mode, out = sys.argv[1], sys.argv[2]
-s = summary_file.load(os.path.join(out, "summary.json"))
+s = dualcontact.load_summary(os.path.join(out, "summary.json"))
 bad = []
 print(f"Q/(fP) = {s['tangential_force_ratio']:.4g}, stick area {s['stick_area']:.4g}, slip area "
       f"{s['slip_area']:.4g}, stick radius {s['stick_radius']:.4g} (closed form "
@@ -73,7 +72,7 @@ elif mode == "carter":
     if worst_q > 0.12 or worst_p > 0.05:
         bad.append("the traction distribution is not Carter's")
 elif mode == "halfspace":
-    h = summary_file.load(os.path.join(sys.argv[3], "summary.json"))
+    h = dualcontact.load_summary(os.path.join(sys.argv[3], "summary.json"))
     for key, tolerance in (("tangential_force_x", 0.05), ("tangential_force_ratio", 0.1),
                            ("stick_radius", 0.25)):
         difference = s[key] / h[key] - 1

@@ -23,8 +23,7 @@ import glob
 import math
 import os
 import sys
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import vtu_arrays  # noqa: E402
+from dualcontact import vtu as vtu_arrays
 
 directory, want_slip, want_stress = sys.argv[1], "--slip" in sys.argv, "--stress" in sys.argv
 failures = []

@@ -6,14 +6,12 @@ tangential traction and the status, the profile the tangential columns;
 and a run in several tangential steps agrees with the one-step run (the
 loading is monotone, so the path must not matter) to 1 %."""
 import csv
-import json
 import os
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-import summary_file  # noqa: E402
+import dualcontact
 
 out, one_step = sys.argv[1], sys.argv[2]
-s = summary_file.load(os.path.join(out, "summary.json"))
+s = dualcontact.load_summary(os.path.join(out, "summary.json"))
 bad = []
 for key in ["tangential_force_x", "stick_area", "slip_area", "stick_radius",
             "cattaneo_mindlin_stick_radius", "friction_coefficient", "tangential_force_ratio"]:
@@ -27,7 +25,7 @@ if not bad:
         bad.append("stick radius more than a cell from Cattaneo-Mindlin's")
     if s["load_steps"] != 4:
         bad.append(f"load_steps {s['load_steps']}, expected 1 normal + 3 tangential")
-    reference = summary_file.load(one_step)
+    reference = dualcontact.load_summary(one_step)
     for key in ["tangential_force_x", "total_force", "stick_area"]:
         if abs(s[key] / reference[key] - 1) > 0.01:
             bad.append(f"{key}: {s[key]} in steps against {reference[key]} in one")

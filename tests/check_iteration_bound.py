@@ -26,8 +26,7 @@ import os
 import shutil
 import subprocess
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-import summary_file  # noqa: E402
+import dualcontact
 
 parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 parser.add_argument("dc")
@@ -59,7 +58,7 @@ def run(scheme, level):
     if args.mpi > 1:
         cmd = ["mpirun", "-np", str(args.mpi), "--oversubscribe"] + cmd
     subprocess.run(cmd + [args.scene], stdout=subprocess.DEVNULL, check=True)
-    return summary_file.load(os.path.join(out, "summary.json"))
+    return dualcontact.load_summary(os.path.join(out, "summary.json"))
 
 
 bad = []

@@ -2,14 +2,12 @@
 """Check an output directory: the summary's required keys, the history's
 columns and its first row (the paper's p^0 = 1 on every cell), the profiles."""
 import csv
-import json
 import os
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-import summary_file  # noqa: E402
+import dualcontact
 
 d = sys.argv[1]
-s = summary_file.load(os.path.join(d, "summary.json"))
+s = dualcontact.load_summary(os.path.join(d, "summary.json"))
 required = ["engine", "algorithm", "converged", "stop_reason", "iterations",
             "total_force", "max_pressure", "contact_area", "hertz_total_force",
             "hertz_max_pressure", "hertz_contact_radius"]

@@ -10,14 +10,13 @@ file present and, for a .pvtu record, each of its pieces too.
 import os
 import re
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-import summary_file  # noqa: E402
+import dualcontact
 
 d, wanted = sys.argv[1], [int(n) for n in sys.argv[2].split(",") if n]
 names = [n for n in (sys.argv[3] if len(sys.argv) > 3 else "").split(",") if n]
 text = open(os.path.join(d, "fields.pvd")).read()
 entries = [(float(t), f) for t, f in re.findall(r'timestep="([^"]+)"[^>]*file="([^"]+)"', text)]
-last = summary_file.load(os.path.join(d, "summary.json"))["iterations"]
+last = dualcontact.load_summary(os.path.join(d, "summary.json"))["iterations"]
 bad = []
 steps = [t for t, _ in entries]
 if steps != [float(n) for n in wanted if n < last] + [float(last)]:

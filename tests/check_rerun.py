@@ -7,12 +7,10 @@ directory stands on its own.
   - the rerun goes into a directory holding an earlier run's files and one
     of the user's: the earlier results are removed (and said so), the
     user's file is kept."""
-import json
 import os
 import subprocess
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-import summary_file  # noqa: E402
+import dualcontact
 
 program, scene, out = sys.argv[1:4]
 if open(os.path.join(out, "input.prm"), "rb").read() != open(scene, "rb").read():
@@ -36,6 +34,6 @@ if open(os.path.join(rerun, "history.csv")).read() == "from before\n":
     sys.exit("history.csv is the earlier one")
 if not os.path.exists(os.path.join(rerun, "notes.txt")):
     sys.exit("the user's notes.txt was removed")
-a, b = (summary_file.load(os.path.join(d, "summary.json"))["total_force"] for d in (out, rerun))
+a, b = (dualcontact.load_summary(os.path.join(d, "summary.json"))["total_force"] for d in (out, rerun))
 print(f"force {a} first, {b} rerun")
 sys.exit(0 if a == b else 1)

@@ -20,8 +20,7 @@ import signal
 import subprocess
 import sys
 import time
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-import summary_file  # noqa: E402
+import dualcontact
 
 parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 parser.add_argument("dc")
@@ -102,8 +101,8 @@ resume = ["--resume", args.out, "--set", "Solver/Maximum iterations=100000",
 status = subprocess.run(command(resume), stdout=subprocess.DEVNULL).returncode
 if status != 0:
     fail(f"the resumed run exited {status}")
-a = summary_file.load(args.reference)
-b = summary_file.load(os.path.join(args.out, "summary.json"))
+a = dualcontact.load_summary(args.reference)
+b = dualcontact.load_summary(os.path.join(args.out, "summary.json"))
 bad = []
 optional = ["tangential_force_x", "tangential_force_y", "stick_area", "slip_area"]
 for key in ["total_force", "max_pressure", "centre_pressure", "contact_area", "depth"] + \

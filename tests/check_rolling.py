@@ -17,17 +17,15 @@
                               stick zone shrinks, and full slip by xi R/(f a) = 1.5
 """
 import csv
-import json
 import math
 import sys
 import os
 import subprocess
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-import summary_file  # noqa: E402
+import dualcontact
 
 
 def summary(d):
-    return summary_file.load(f"{d}/summary.json")
+    return dualcontact.load_summary(f"{d}/summary.json")
 
 
 def kalker_error(d, component):

@@ -6,12 +6,10 @@ area-weighted inner product in which both are symmetric).
 
   check_spectrum.py PRIMAL_SUMMARY DUAL_SUMMARY [TOLERANCE]
 """
-import os
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-import summary_file  # noqa: E402
+import dualcontact
 
-primal, dual = (summary_file.load(p) for p in sys.argv[1:3])
+primal, dual = (dualcontact.load_summary(p) for p in sys.argv[1:3])
 tolerance = float(sys.argv[3]) if len(sys.argv) > 3 else 1e-6
 bad = []
 for name, s in (("primal", primal), ("dual", dual)):

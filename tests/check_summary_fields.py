@@ -5,14 +5,11 @@
       [log-starts=TEXT] [profile-has=a,b] [profile-lacks=a,b]
       [vtu-has=a,b] [vtu-lacks=a,b]
 """
-import json
 import sys
-import os
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-import summary_file  # noqa: E402
+import dualcontact
 
 d = sys.argv[1]
-summary = summary_file.load(f"{d}/summary.json")
+summary = dualcontact.load_summary(f"{d}/summary.json")
 header = open(f"{d}/profile_final.csv").readline().strip().split(",")
 bad = []
 for arg in sys.argv[2:]:
@@ -24,7 +21,7 @@ for arg in sys.argv[2:]:
         if summary.get("warnings") != []:
             bad.append(f"warnings {summary.get('warnings')!r}, expected []")
     elif what == "warning":
-        if not any(value in w for w in summary_file.warning_messages(summary)):
+        if not any(value in w for w in dualcontact.warning_messages(summary)):
             bad.append(f"no warning mentions {value!r}: {summary.get('warnings')!r}")
     elif what == "warning-code":
         if value not in [w.get("code") for w in summary.get("warnings", [])]:

@@ -4,16 +4,14 @@ tetrahedra converge to the hexahedral answer. Runs prm/tet_block.prm with
 P1 elements at gmsh size factors 1 and 0.5 (element sizes h and h/2) and
 asserts that the force error against REFERENCE (tet_matches_hex, Q1
 hexahedra) falls at least at rate 1 in h, and that both runs converge."""
-import json
 import math
 import os
 import subprocess
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-import summary_file  # noqa: E402
+import dualcontact
 
 program, top, reference, out = sys.argv[1:5]
-f_ref = summary_file.load(reference)["total_force"]
+f_ref = dualcontact.load_summary(reference)["total_force"]
 errors = []
 for factor in (1, 0.5):
     directory = os.path.join(out, f"size_factor_{factor}")
@@ -25,7 +23,7 @@ for factor in (1, 0.5):
     if run.returncode != 0:
         print(run.stdout + run.stderr)
         sys.exit(f"the run at size factor {factor} failed ({run.returncode})")
-    summary = summary_file.load(os.path.join(directory, "summary.json"))
+    summary = dualcontact.load_summary(os.path.join(directory, "summary.json"))
     if not summary["converged"]:
         sys.exit(f"the run at size factor {factor} did not converge")
     error = summary["total_force"] / f_ref - 1

@@ -25,13 +25,12 @@ import glob
 import math
 import os
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-import summary_file  # noqa: E402
-import vtu_arrays  # noqa: E402
+import dualcontact
+from dualcontact import vtu as vtu_arrays
 
 
 def hertz_within(d, tolerance):
-    s = summary_file.load(os.path.join(d, "summary.json"))
+    s = dualcontact.load_summary(os.path.join(d, "summary.json"))
     errors = {"contact radius": s["error_contact_radius"], "peak pressure": s["error_max_pressure"],
               "approach": s["depth"] / s["hertz_depth"] - 1}
     print(", ".join(f"{k} {v:+.3%}" for k, v in errors.items()) + " against Hertz")
@@ -39,7 +38,7 @@ def hertz_within(d, tolerance):
 
 
 def force_held(d, force, tolerance):
-    s = summary_file.load(os.path.join(d, "summary.json"))
+    s = dualcontact.load_summary(os.path.join(d, "summary.json"))
     error = abs(s["total_force"] / float(force) - 1)
     print(f"total force {s['total_force']} against {force}: relative error {error:.3g}")
     return [] if error <= float(tolerance) else [f"the force was not held: error {error:.3g} > {tolerance}"]

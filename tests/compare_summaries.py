@@ -8,10 +8,8 @@ keys, each to its own tolerance relative to B, |a - b| <= TOL |b| (two
 discretisations of one problem); every comparison is printed.
 """
 import argparse
-import os
 import sys
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-import summary_file  # noqa: E402
+import dualcontact
 
 parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 parser.add_argument("first")
@@ -25,7 +23,7 @@ parser.add_argument("--keys", default="",
 parser.add_argument("--relative", nargs="+", metavar="KEY=TOL",
                     help="compare only these keys, each relative to the second summary")
 args = parser.parse_args()
-a, b = summary_file.load(args.first), summary_file.load(args.second)
+a, b = dualcontact.load_summary(args.first), dualcontact.load_summary(args.second)
 bad = []
 
 if args.relative:

@@ -21,8 +21,7 @@ import subprocess
 import sys
 import tempfile
 import time
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-import summary_file  # noqa: E402
+import dualcontact
 
 
 def fail(message):
@@ -41,7 +40,7 @@ def whole(directory):
         name = os.path.basename(path)
         text = open(path, errors="replace").read()
         if name == "summary.json":
-            summary = summary_file.flatten(json.loads(text))  # raises on a cut file
+            summary = dualcontact.results.flatten(json.loads(text))  # raises on a cut file
         elif name.endswith(".csv") and name != "history.csv":
             lines = text.splitlines()
             width = len(lines[0].split(","))
@@ -76,7 +75,7 @@ def full_disk(dc, top):
             if not complete and run.returncode != 6:
                 fail(f"a file is missing, yet exit {run.returncode} (expected 6): {run.stderr}")
             if summary is not None and "surface.vtu" not in files:
-                if not any("surface.vtu" in w for w in summary_file.warning_messages(summary)):
+                if not any("surface.vtu" in w for w in dualcontact.warning_messages(summary)):
                     fail("summary.json does not say that surface.vtu is missing")
                 summary_but_missing += 1
         finally:

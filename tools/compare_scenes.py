@@ -14,11 +14,9 @@ contact area to agree to --tolerance (relative, default 1e-4) and says
 where the iteration count or the convergence flag differ."""
 import argparse
 import glob
-import json
 import os
-import subprocess
 import sys
-import summary_file  # noqa: E402
+import dualcontact
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 KEYS = ["total_force", "max_pressure", "centre_pressure", "contact_area"]
@@ -55,14 +53,11 @@ def run_all(build, directory):
     os.makedirs(directory, exist_ok=True)
     for name, (scene, settings) in runs():
         out = os.path.join(directory, name)
-        cmd = [os.path.join(build, "dualcontact"), "--output", out,
-               "--set", "Output/Write VTU=false"]
-        for key, value in settings.items():
-            cmd += ["--set", f"{key}={value}"]
-        cmd.append(os.path.join(TOP, "prm", scene))
         print(f"{name:36s}", end=" ", flush=True)
-        status = subprocess.run(cmd, stdout=subprocess.DEVNULL).returncode
-        print(f"exit {status}", flush=True)
+        os.environ["DUALCONTACT"] = os.path.join(build, "dualcontact")
+        result = dualcontact.run(os.path.join(TOP, "prm", scene), dict({"Output/Write VTU": False}, **settings),
+                                 output=out, check=False)
+        print(f"exit {result.status}", flush=True)
 
 
 def relative(a, b, floor=1e-300):
@@ -79,7 +74,7 @@ def compare(first, second, tolerance):
             print(f"{name:36s} missing summary")
             bad += 1
             continue
-        a, b = (summary_file.load(p) for p in paths)
+        a, b = (dualcontact.load_summary(p) for p in paths)
         refused = [d for d, s in zip((first, second), (a, b)) if "total_force" not in s]
         if refused:
             # A scene one of the two builds does not know (new entries): nothing to compare.

@@ -22,8 +22,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(TOP, "python"))  # the package, from the source tree
-import dualcontact  # noqa: E402
+import dualcontact
 SCENES = ["hertz_load_curve", "kalker_creep_curve"]
 ENTRY = {"force": "Loading/Force", "depth": "Loading/Depth",
          "longitudinal creepage": "Loading/Rolling/Longitudinal creepage",

@@ -60,6 +60,10 @@ class Result:
     def file(self, name):
         return os.path.join(self.directory, name)
 
+    def table(self, name):
+        """One of the CSV files it wrote (profile_final.csv, surface_points.csv, ...)."""
+        return read_table(self.file(name))
+
     @property
     def summary(self):
         return load_summary(self.file("summary.json"))

@@ -131,14 +131,14 @@ namespace dualcontact
   {
     if (resumed)
       return resumed->step_size;
-    if (!scheme->uses_step() || scene.solver.step_meaning != StepMeaning::fraction_of_stable_limit)
-      return scheme->uses_step() ? scene.solver.step_size : 0.;
+    if (!scheme->traits.uses_step || scene.solver.step_meaning != StepMeaning::fraction_of_stable_limit)
+      return scheme->traits.uses_step ? scene.solver.step_size : 0.;
     // On a large finite body each power-iteration step is an elastic solve: say so.
     const auto talk = [&](const unsigned int s) {
       if (root)
         progress.note("estimating the stable step: power iteration " + std::to_string(s) + " of 30");
     };
-    return scene.solver.step_size * stable_step_limit(*form, 30, talk) * scheme->stable_step_factor();
+    return scene.solver.step_size * stable_step_limit(*form, 30, talk) * scheme->traits.stable_step_factor;
   }
 
   SurfaceState ContactSolve::final_state() const
@@ -174,7 +174,7 @@ namespace dualcontact
     // course, and so does Coulomb's law: its disc's radius f |p| moves with
     // the pressure, so the step is no projection onto one convex set (with
     // nu = 0.3 and f = 100 the change jumped 30-fold once and then fell).
-    const bool         monotone = scheme->monotone() && form->symmetric() && form->n_components() == 1;
+    const bool         monotone = scheme->traits.monotone && form->symmetric() && form->n_components() == 1;
     ConvergenceMonitor monitor(scene.solver.monitor, monotone);
     const IterationResult r = run_iteration(
       *form, *scheme, monitor, outcome.step, x,

@@ -37,11 +37,12 @@ namespace dualcontact
       area += form->state().sets.in_contact(k) ? engine.body().point_areas()[k] : 0.;
     const double c11   = ClosedForms::kalker_circular(scene.material.combined_poisson_ratio()).c11;
     const double slope = -scene.material.combined_shear_modulus() * (area / M_PI) * c11;
-    const double f_P   = scene.contact.law->friction_coefficient() *
-                       total_normal_force(form->state().traction, constraint,
-                                          engine.body().point_areas(), engine.symmetry_factor());
+    // The force the contact can carry (f P, or g A): the tolerance on F_x is its share.
+    const double force_limit = scene.contact.law->friction_bound().limit(
+      total_normal_force(form->state().traction, constraint, engine.body().point_areas(), engine.symmetry_factor()),
+      engine.symmetry_factor() * area);
     const auto found = find_free_rolling_creepage(
-      resuming ? resumed->creepage : parameters.longitudinal_creepage, slope, parameters.free_force_tolerance * f_P,
+      resuming ? resumed->creepage : parameters.longitudinal_creepage, slope, parameters.free_force_tolerance * force_limit,
       parameters.max_creepage_updates, [this](const double xi) -> std::optional<double> {
         rolling->set_longitudinal_creepage(xi);
         if (!march_to_steady_state())

@@ -17,7 +17,7 @@ namespace dualcontact
                         (choice == NestedStart::automatic && scene.body.fe.dimension == 2);
     return wanted && scene.body.engine == Engine::finite_element && scene.loading.mode == LoadingMode::depth &&
            scene.body.fe.global_refinements > 0 &&
-           scheme_registry().create(scene.solver.scheme)->starts_from_contact_set();
+           scheme_registry().traits(scene.solver.scheme).starts_from_contact_set;
   }
 
   std::vector<bool> first_set_of_area(const Vector<double> &gap, const Vector<double> &areas, const double area)

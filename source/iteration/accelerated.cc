@@ -12,16 +12,25 @@ namespace dualcontact
      * when the steps start to shrink (Su-Boyd-Candes): the uphill test alone
      * almost never fires here, and Nesterov without restarts loses the linear
      * rate of a strongly convex problem (a flat punch then needed more
-     * iterations than the first-order scheme). The shrink test waits for the
-     * momentum to build up first; 50 steps did best in a one-off trial of
-     * 1..80 on the half-space grids M = 16..512 (the resulting iteration
-     * counts are in doc/benchmark_halfspace.md, made by make benchmark).
+     * iterations than the first-order scheme). The shrink test waits 50
+     * steps for the momentum to build up first (the counts it gives:
+     * benchmarks/halfspace/README.md).
      */
     class Accelerated : public Scheme
     {
     public:
-      double stable_step_factor() const override { return 0.5; }
-      bool   monotone() const override { return false; }
+      /** What it can do, registered with it. */
+      static SchemeTraits traits()
+      {
+        SchemeTraits t;
+        t.stable_step_factor = 0.5;
+        return t;
+      }
+
+      Accelerated()
+        : Scheme(traits())
+      {}
+
 
       void start(const SurfaceField &x) override
       {
@@ -69,6 +78,6 @@ namespace dualcontact
                   "when a step goes uphill or the steps shrink), stable for "
                   "rho <= 1/lambda_max",
                   [] { return std::make_unique<Accelerated>(); },
-                  {}});
+                  {}}, Accelerated::traits());
   }
 } // namespace dualcontact

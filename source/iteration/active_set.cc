@@ -36,13 +36,22 @@ namespace dualcontact
     class ActiveSet : public Scheme
     {
     public:
-      double stable_step_factor() const override { return 1.; }
-      bool   monotone() const override { return false; }
-      bool   uses_step() const override { return false; }
-      bool   handles_friction() const override { return false; }
-      bool   residual_is_solved() const override { return true; }
+      /** What it can do, registered with it. */
+      static SchemeTraits traits()
+      {
+        SchemeTraits t;
+        t.uses_step = false;
+        t.handles_friction = false;
+        t.residual_is_solved = true;
+        t.starts_from_contact_set = true;
+        return t;
+      }
+
+      ActiveSet()
+        : Scheme(traits())
+      {}
+
       bool   iterate_may_end() const override { return !last_loose; }
-      bool   starts_from_contact_set() const override { return true; }
 
       void start(const SurfaceField &) override
       {
@@ -76,11 +85,10 @@ namespace dualcontact
         // A point that moves back to the side it left: the sets have
         // reached the end game at the rim. There the step that binds a ring
         // of penetrating points overshoots by a few points, which the next
-        // step frees (the ball on a block at 147,027 dofs: at 3 of 5 depths),
-        // and the set after that is mostly the last one, so a loose solve of
-        // it would only be repeated (one step more, no fewer CG iterations);
-        // or the sets cycle, a rim point's side within a loose solve's
-        // error. The solves go to full accuracy from here. Sets that still
+        // step frees, and the set after that is mostly the last one, so a
+        // loose solve of it would only be repeated; or the sets cycle, a rim
+        // point's side within a loose solve's error. The solves go to full
+        // accuracy from here. Sets that still
         // cycle then differ at points with r and x - bound at round-off,
         // whose change the monitor reads as converged, or the method does
         // not converge on this problem, which the monitor's progress check
@@ -115,11 +123,9 @@ namespace dualcontact
       SurfaceField                   solved, residual; ///< the last solve's x (not projected) and r
 
       /**
-       * A new set's solve, relative to its load. On the ball on a block at
-       * 147,027 dofs, from the whole overlap: 40 CG iterations in 6 steps
-       * at 1e-3, 48 at 1e-4, 98 with every solve to the full accuracy; at
-       * 1e-2 the sets cycled until the switch to full accuracy above ended
-       * it (22 steps, 69 iterations).
+       * A new set's solve, relative to its load: loose enough to save most
+       * of the CG iterations of a full solve, tight enough that the sets do
+       * not cycle on the solve's error (doc/theory.md section 9).
        */
       static constexpr double loose_tolerance = 1e-3;
 
@@ -152,6 +158,6 @@ namespace dualcontact
                   "and penetration; ends when the set repeats; no step estimate, "
                   "without friction",
                   [] { return std::make_unique<ActiveSet>(); },
-                  {}});
+                  {}}, ActiveSet::traits());
   }
 } // namespace dualcontact

@@ -27,9 +27,18 @@ namespace dualcontact
     class Anderson : public Scheme
     {
     public:
-      double stable_step_factor() const override { return 1.; }
-      bool   monotone() const override { return false; }
-      bool   handles_unsymmetric() const override { return true; }
+      /** What it can do, registered with it. */
+      static SchemeTraits traits()
+      {
+        SchemeTraits t;
+        t.handles_unsymmetric = true;
+        return t;
+      }
+
+      Anderson()
+        : Scheme(traits())
+      {}
+
 
       void start(const SurfaceField &) override
       {
@@ -107,6 +116,6 @@ namespace dualcontact
                   "unsymmetric operators alike (steady rolling), stable where "
                   "the first-order step is",
                   [] { return std::make_unique<Anderson>(); },
-                  {}});
+                  {}}, Anderson::traits());
   }
 } // namespace dualcontact

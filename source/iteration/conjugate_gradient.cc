@@ -33,22 +33,27 @@ namespace dualcontact
      * body's approximate inverse of A cut to the free points, and beta is
      * <g, z>'s ratio. CG's count grows like the square root of the
      * condition number of A on the free set, which is about 1.64 M for
-     * [B] (doc/stability_spectrum.md); the circulant inverse leaves one
+     * [B] (benchmarks/stability/spectrum.md); the circulant inverse leaves one
      * near log M, so the count stays nearly flat (doc/theory.md sections 6
      * and 7). It costs one approximate-inverse application per iteration.
      */
     class ConjugateGradient : public Scheme
     {
     public:
-      explicit ConjugateGradient(const bool preconditioned)
-        : preconditioned(preconditioned)
-      {}
+      /** What it can do, registered with it. */
+      static SchemeTraits traits(const bool preconditioned)
+      {
+        SchemeTraits t;
+        t.uses_step            = false;
+        t.handles_friction     = false;
+        t.needs_preconditioner = preconditioned;
+        return t;
+      }
 
-      double stable_step_factor() const override { return 1.; }
-      bool   monotone() const override { return false; }
-      bool   uses_step() const override { return false; }
-      bool   handles_friction() const override { return false; }
-      bool   needs_preconditioner() const override { return preconditioned; }
+      explicit ConjugateGradient(const bool preconditioned)
+        : Scheme(traits(preconditioned))
+        , preconditioned(preconditioned)
+      {}
 
       void start(const SurfaceField &x) override
       {
@@ -181,13 +186,15 @@ namespace dualcontact
                   "no step estimate, one operator application per iteration once "
                   "the contact set has settled (two while it changes), without friction",
                   [] { return std::make_unique<ConjugateGradient>(false); },
-                  {}});
+                  {}},
+                 ConjugateGradient::traits(false));
     registry.add({"preconditioned conjugate gradient",
                   "the same, the gradient mapped by the body's known approximate "
                   "inverse: on the half-space [B]'s circulant inverse (primal) or [B] "
                   "(dual), on a finite 3D body's dual the half-space's compliance on "
                   "S_c; iterations nearly flat in the mesh, without friction",
                   [] { return std::make_unique<ConjugateGradient>(true); },
-                  {}});
+                  {}},
+                 ConjugateGradient::traits(true));
   }
 } // namespace dualcontact

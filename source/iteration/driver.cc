@@ -30,7 +30,7 @@ namespace dualcontact
         else
           form.evaluate(x, r);
         IterationRecord record = monitor.measure(N, form.state());
-        if (predicted && !scheme.residual_is_solved() &&
+        if (predicted && !scheme.traits.residual_is_solved &&
             (monitor.may_end(n, record) || (wants_evaluation && wants_evaluation(N))))
           {
             form.evaluate(x, r);
@@ -40,7 +40,7 @@ namespace dualcontact
         observe(record, form.state());
         if (const auto verdict = monitor.judge(n, record, form.state(), scheme.iterate_may_end()))
           {
-            if (predicted && !scheme.residual_is_solved()) // diverged: the final state is evaluated too
+            if (predicted && !scheme.traits.residual_is_solved) // diverged: the final state is evaluated too
               form.evaluate(x, r);
             return *verdict;
           }

@@ -8,9 +8,19 @@ namespace dualcontact
     class FirstOrder : public Scheme
     {
     public:
-      double stable_step_factor() const override { return 1.; }
-      bool   monotone() const override { return true; }
-      bool   handles_unsymmetric() const override { return true; }
+      /** What it can do, registered with it. */
+      static SchemeTraits traits()
+      {
+        SchemeTraits t;
+        t.monotone = true;
+        t.handles_unsymmetric = true;
+        return t;
+      }
+
+      FirstOrder()
+        : Scheme(traits())
+      {}
+
       void   start(const SurfaceField &) override {}
       void   advance(Formulation &form, const double rho, const SurfaceField &r,
                      SurfaceField &x) override
@@ -30,6 +40,6 @@ namespace dualcontact
                   "the paper's update, the simplest difference scheme, stable "
                   "for rho < 2/lambda_max",
                   [] { return std::make_unique<FirstOrder>(); },
-                  {}});
+                  {}}, FirstOrder::traits());
   }
 } // namespace dualcontact

@@ -11,10 +11,11 @@
 namespace dualcontact
 {
   NewtonSets NewtonSets::from_iterate(const SurfaceField &t, const SurfaceField &r, const double c,
-                                      const double f)
+                                      const FrictionBound &bound)
   {
     const unsigned int n = t.n_points();
     NewtonSets         sets;
+    sets.bound = bound;
     sets.status.assign(n, PointStatus::separated);
     sets.direction.assign(n, {{0., 0.}});
     sets.rotation.assign(n, 0.);
@@ -27,7 +28,7 @@ namespace dualcontact
         if (t.n_components() < 3)
           continue;
         const double y1 = t(k, 1) - c * r(k, 1), y2 = t(k, 2) - c * r(k, 2);
-        const double radius = -f * y_normal, length = std::hypot(y1, y2);
+        const double radius = bound.at(-y_normal), length = std::hypot(y1, y2);
         if (length <= radius)
           continue;
         // kappa < 1 here; where it is tiny (a disc of radius ~0), the slip
@@ -85,9 +86,9 @@ namespace dualcontact
     return z;
   }
 
-  void NewtonSystem::expand(const Vector<double> &z, SurfaceField &t) const
+  void NewtonSystem::expand(const Vector<double> &z, SurfaceField &t, const bool with_constant) const
   {
-    const double f = form.friction_coefficient();
+    const double f = sets.bound.slope, g = with_constant ? sets.bound.constant : 0.;
     t.reinit(n, n_components);
     for (unsigned int k = 0; k < n; ++k)
       if (sets.status[k] == PointStatus::stick)
@@ -98,7 +99,7 @@ namespace dualcontact
           const double normal = z[k], across = z[n + k];
           t(k, 0)             = normal;
           for (unsigned int j = 1; j < 3; ++j)
-            t(k, j) = -f * normal * sets.direction[k][j - 1] + across * tangent_m(k, j);
+            t(k, j) = (g - f * normal) * sets.direction[k][j - 1] + across * tangent_m(k, j);
         }
   }
 
@@ -128,7 +129,7 @@ namespace dualcontact
   void NewtonSystem::apply(const Vector<double> &z, Vector<double> &out) const
   {
     SurfaceField t, u;
-    expand(z, t);
+    expand(z, t, false);
     form.apply_residual_linear(t, u);
     rows(u, z, out);
   }
@@ -196,7 +197,7 @@ namespace dualcontact
     // linearised direction) by linearity, one application more.
     const Vector<double> start = unknowns_of(t);
     SurfaceField         t_start, r_start(r);
-    expand(start, t_start);
+    expand(start, t_start, true);
     SurfaceField moved(t_start);
     moved.values() -= t.values();
     if (moved.values().linfty_norm() > 0)
@@ -233,6 +234,6 @@ namespace dualcontact
           }
       }
     step += start;
-    expand(step, t);
+    expand(step, t, true);
   }
 } // namespace dualcontact

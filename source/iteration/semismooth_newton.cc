@@ -23,11 +23,20 @@ namespace dualcontact
     class SemismoothNewton : public Scheme
     {
     public:
-      double stable_step_factor() const override { return 1.; }
-      bool   monotone() const override { return false; }
-      bool   uses_step() const override { return false; }
-      bool   handles_unsymmetric() const override { return true; }
-      bool   handles_dual() const override { return false; }
+      /** What it can do, registered with it. */
+      static SchemeTraits traits()
+      {
+        SchemeTraits t;
+        t.uses_step = false;
+        t.handles_unsymmetric = true;
+        t.handles_dual = false;
+        return t;
+      }
+
+      SemismoothNewton()
+        : Scheme(traits())
+      {}
+
       bool   iterate_may_end() const override { return !last_loose; }
 
       void start(const SurfaceField &) override
@@ -44,7 +53,7 @@ namespace dualcontact
         NewtonSets sets = ++steps == 1 && uninformed(x) ?
                             NewtonSets::from_overlap(form.gap_values()) :
                             NewtonSets::from_iterate(x, r, complementarity_step,
-                                                     form.friction_coefficient());
+                                                     form.friction_bound());
         // A new set is solved loosely (it has only to find the next one);
         // the set that repeats, to full accuracy, and then once more.
         const bool repeated = sets.status == previous;
@@ -122,6 +131,6 @@ namespace dualcontact
                   "sets repeat; no step estimate; primal form, with or without "
                   "friction, steady rolling included",
                   [] { return std::make_unique<SemismoothNewton>(); },
-                  {}});
+                  {}}, SemismoothNewton::traits());
   }
 } // namespace dualcontact

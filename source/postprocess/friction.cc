@@ -9,9 +9,11 @@ namespace dualcontact
   namespace
   {
     /**
-     * With a friction law: the tangential force, the stick and slip areas,
-     * and beside them (but for 3d rolling, which has no closed form for
-     * it) Cattaneo-Mindlin's stick radius c = a (1 - Q/(fP))^(1/3)
+     * With a friction law: the tangential force, the largest one the
+     * contact can carry (f P under Coulomb's law, g A under Tresca's), the
+     * stick and slip areas, and beside them (for Coulomb's law, but for 3d
+     * rolling, which has no closed form for it) Cattaneo-Mindlin's stick
+     * radius c = a (1 - Q/(fP))^(1/3)
      * for the contact radius a and force ratio found (exact where the
      * normal-tangential coupling vanishes, nu = 0.5). In plane strain the
      * areas are lengths per unit thickness, the stick zone a strip of
@@ -37,35 +39,41 @@ namespace dualcontact
             stick += state.sets.stick.is_element(k) ? symmetry * areas[k] : 0.;
             slip += state.sets.slip.is_element(k) ? symmetry * areas[k] : 0.;
           }
-        const double f     = law.friction_coefficient();
-        const double P     = summary.number("total_force");
-        const double Q     = std::hypot(force[0], force[1]);
-        const double ratio = f * P > 0 ? Q / (f * P) : 0.;
+        const FrictionBound bound = law.friction_bound();
+        const double        P     = summary.number("total_force");
+        const double        Q     = std::hypot(force[0], force[1]);
+        const double        limit = bound.limit(P, stick + slip);
+        const double        ratio = limit > 0 ? Q / limit : 0.;
         const double a     = summary.number("contact_radius");
         const bool   strip = context.engine.plane_strain();
         const double c     = strip ? stick / 2 : std::sqrt(stick / M_PI);
         const double c_cm  = a * (strip ? std::sqrt(1 - std::min(ratio, 1.)) : std::cbrt(1 - std::min(ratio, 1.)));
-        summary.add("friction_coefficient", f);
+        summary.add("friction_coefficient", bound.slope);
+        summary.add("friction_bound", bound.constant);
+        summary.add("friction_limit", limit);
         summary.add("tangential_force_x", force[0]);
         summary.add("tangential_force_y", force[1]);
         summary.add("tangential_force_ratio", ratio);
         summary.add("stick_area", stick);
         summary.add("slip_area", slip);
         summary.add("stick_radius", c);
-        // Mindlin's stick circle is the static shift's; 3d rolling has no closed form for it.
+        // Mindlin's stick circle is the static shift's under Coulomb's law;
+        // 3d rolling has no closed form for it.
         const bool rolls_3d = !strip && context.scene.loading.rolling.rolls();
-        if (!rolls_3d)
+        const bool closed   = !rolls_3d && bound.constant == 0;
+        if (closed)
           summary.add("cattaneo_mindlin_stick_radius", c_cm);
         if (!context.outcome.failure.empty() || P == 0)
           return {};
         std::ostringstream q, areas_line, radius;
         q << "tangential force " << std::setw(10) << format_number(force[0]) << " (x1) "
-          << std::setw(10) << format_number(force[1]) << " (x2), Q/(f P) = " << format_number(ratio, 4);
+          << std::setw(10) << format_number(force[1]) << " (x2), "
+          << (bound.constant == 0 ? "Q/(f P)" : "Q/(g A)") << " = " << format_number(ratio, 4);
         areas_line << "stick area     " << std::setw(12) << format_number(stick) << "   slip area "
                    << format_number(slip);
         radius << (strip ? "stick half-width " : "stick radius   ") << std::setw(strip ? 10 : 12)
                << format_number(c);
-        if (!rolls_3d)
+        if (closed)
           radius << (!strip ? "   Cattaneo-Mindlin " :
                      context.scene.loading.rolling.rolls() ? "   Carter " : "   Cattaneo ")
                  << format_number(c_cm);

@@ -14,7 +14,7 @@ namespace dualcontact
      * steps it took, and beside them Kalker's linear theory for the contact
      * area found (in plane strain Carter's creepage for the force found);
      * surface_points.csv with every point's status, traction and slip, for
-     * the stick/slip map (tools/rolling_study.py draws it).
+     * the stick/slip map (benchmarks/rolling/run.py draws it).
      */
     class Rolling : public Postprocessor
     {
@@ -25,8 +25,7 @@ namespace dualcontact
         if (!rolling.rolls())
           return {};
         const RunOutcome &outcome = context.outcome;
-        const double      f       = context.scene.contact.law->friction_coefficient();
-        const double      P       = summary.number("total_force");
+        const double      limit   = summary.number("friction_limit");
         const double      Fx      = summary.number("tangential_force_x");
         const double      Fy      = summary.number("tangential_force_y");
         const double      xi      = outcome.longitudinal_creepage;
@@ -36,8 +35,8 @@ namespace dualcontact
         summary.add("spin_creepage", rolling.spin_creepage);
         summary.add("rolling_steps", long(outcome.rolling_steps));
         summary.add("creepage_updates", long(outcome.creepage_updates));
-        summary.add("creep_force_ratio_x", f * P > 0 ? Fx / (f * P) : 0.);
-        summary.add("creep_force_ratio_y", f * P > 0 ? Fy / (f * P) : 0.);
+        summary.add("creep_force_ratio_x", limit > 0 ? Fx / limit : 0.);
+        summary.add("creep_force_ratio_y", limit > 0 ? Fy / limit : 0.);
         const std::string closed_form = add_closed_forms(context, summary);
         write_points(context);
         // The steps marched mean nothing for the direct method; the closed
@@ -49,7 +48,8 @@ namespace dualcontact
           line << outcome.rolling_steps << " rolling steps, ";
         else
           line << "steady state solved directly, ";
-        line << "F_x/(f P) = " << format_number(f * P > 0 ? Fx / (f * P) : 0., 4);
+        line << (context.scene.contact.law->friction_bound().constant == 0 ? "F_x/(f P) = " : "F_x/(g A) = ")
+             << format_number(limit > 0 ? Fx / limit : 0., 4);
         if (rolling.mode == RollingMode::kinematic)
           return {line.str()};
         return {line.str(), closed_form};
@@ -68,22 +68,27 @@ namespace dualcontact
       {
         const RollingParameters  &rolling  = context.scene.loading.rolling;
         const MaterialParameters &material = context.scene.material;
-        const double              f        = context.scene.contact.law->friction_coefficient();
-        const double             P       = summary.number("total_force");
+        const FrictionBound       bound    = context.scene.contact.law->friction_bound();
+        const double             limit   = summary.number("friction_limit");
         const double             Fx      = summary.number("tangential_force_x");
         const double             xi      = context.outcome.longitudinal_creepage;
-        const double             ratio   = f * P > 0 ? std::abs(Fx) / (f * P) : 0.;
+        const double             ratio   = limit > 0 ? std::abs(Fx) / limit : 0.;
         const bool               coupled = material.couples();
         std::ostringstream       line;
         if (context.engine.plane_strain())
           {
             const double a = summary.number("contact_radius"), R = context.scene.stamp.radius;
+            const double f      = bound.slope;
             const double carter = (Fx > 0 ? -1. : 1.) * f * a * (1 - std::sqrt(1 - std::min(ratio, 1.))) / R;
-            // A turning ball's slip is no creepage: Carter's would mean nothing.
-            if (rolling.mode != RollingMode::kinematic)
+            // Carter's strip is Coulomb's; a turning ball's slip is no
+            // creepage, and Carter's would mean nothing.
+            const bool coulomb = bound.constant == 0;
+            if (rolling.mode != RollingMode::kinematic && coulomb)
               summary.add("carter_creepage", carter);
-            summary.add("closed_form_applies", !coupled);
-            if (coupled)
+            summary.add("closed_form_applies", !coupled && coulomb);
+            if (!coulomb)
+              line << "Carter         no reference: it holds for Coulomb's law";
+            else if (coupled)
               line << "Carter         no reference: " << coupling_reason(material);
             else
               line << "Carter         creepage " << format_number(carter)

@@ -53,7 +53,8 @@ namespace dualcontact
       plot.title   = "creep curve";
       plot.x_label = sweep_quantity_choices.name(sweep.quantity) +
                      (sweep.quantity == SweepQuantity::spin_creepage ? " [1/L]" : " [-]");
-      plot.y_label = longitudinal ? "F_x / (f P)" : "F_y / (f P)";
+      const std::string limit_name = scene.contact.law->friction_bound().constant == 0 ? "(f P)" : "(g A)";
+      plot.y_label                 = (longitudinal ? "F_x / " : "F_y / ") + limit_name;
       std::vector<double> x;
       for (const auto &point : points)
         x.push_back(point.value);
@@ -64,12 +65,11 @@ namespace dualcontact
       if (scene.material.couples())
         return plot;
       const auto linear = column(points, longitudinal ? "kalker_linear_force_x" : "kalker_linear_force_y");
-      const auto normal = column(points, "total_force");
-      const double f    = scene.contact.law->friction_coefficient();
-      PlotSeries   kalker{"Kalker linear", {}, {}, true};
+      const auto limit  = column(points, "friction_limit");
+      PlotSeries kalker{"Kalker linear", {}, {}, true};
       for (unsigned int p = 0; p < points.size(); ++p)
-        if (std::abs(linear[p]) <= f * normal[p])
-          kalker.x.push_back(x[p]), kalker.y.push_back(linear[p] / (f * normal[p]));
+        if (limit[p] > 0 && std::abs(linear[p]) <= limit[p])
+          kalker.x.push_back(x[p]), kalker.y.push_back(linear[p] / limit[p]);
       if (kalker.x.size() > 1)
         plot.series.push_back(kalker);
       return plot;

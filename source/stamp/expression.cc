@@ -37,7 +37,7 @@ namespace dualcontact
         : f(1)
         , scale(radius)
       {
-        // Errors name their entry first ("Stamp/Profile: ..."), as
+        // Errors name their entry first ("Stamp/Expression/Profile: ..."), as
         // StampParameters::parse expects of a stamp's constructor.
         // deal.II prints muparser's diagnosis to std::cerr as five lines
         // before it throws; catch them, and keep muparser's message for our
@@ -54,15 +54,15 @@ namespace dualcontact
         catch (const std::exception &)
           {
             std::cerr.rdbuf(screen);
-            throw InputError("Stamp/Profile: cannot parse '" + expression + "' as a function of x, y" +
+            throw InputError("Stamp/Expression/Profile: cannot parse '" + expression + "' as a function of x, y" +
                              muparser_message(diagnosis.str()));
           }
         if (!std::isfinite(at_origin))
-          throw InputError("Stamp/Profile: is not finite at x = y = 0");
+          throw InputError("Stamp/Expression/Profile: is not finite at x = y = 0");
       }
 
       double       height(const Point<2> &p) const override { return f.value(p); }
-      std::string  defining_entry() const override { return "Stamp/Profile"; }
+      std::string  defining_entry() const override { return "Stamp/Expression/Profile"; }
       Tensor<1, 2> height_gradient(const Point<2> &p) const override
       {
         // Central differences, step relative to the stamp's length scale.
@@ -86,10 +86,20 @@ namespace dualcontact
 
   void register_expression(StampRegistry &registry)
   {
-    registry.add({"expression", "the height f(x,y) given by 'Profile'",
-                  [](const StampParameters &p) {
-                    return std::make_unique<ExpressionStamp>(p.profile, p.radius);
+    registry.add({"expression", "the height f(x,y) given by Expression/Profile",
+                  [](const StampParameters &p, ParameterHandler &prm) {
+                    prm.enter_subsection("Expression");
+                    const std::string profile = prm.get("Profile");
+                    prm.leave_subsection();
+                    return std::make_unique<ExpressionStamp>(profile, p.radius);
                   },
-                  {}});
+                  [](ParameterHandler &prm) {
+                    prm.enter_subsection("Expression");
+                    prm.declare_entry("Profile", "(x^2 + y^2) / (2 * R)", dealii::Patterns::Anything(),
+                                      "[L] The height f(x,y) >= 0 of the stamp surface above its "
+                                      "lowest point, a muparser expression in x, y (and the "
+                                      "constant R = Stamp/Radius).");
+                    prm.leave_subsection();
+                  }});
   }
 } // namespace dualcontact

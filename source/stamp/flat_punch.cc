@@ -29,7 +29,7 @@ namespace dualcontact
   void register_flat_punch(StampRegistry &registry)
   {
     registry.add({"flat punch", "a flat-ended cylinder of radius R",
-                  [](const StampParameters &p) { return std::make_unique<FlatPunch>(p.radius); },
+                  [](const StampParameters &p, ParameterHandler &) { return std::make_unique<FlatPunch>(p.radius); },
                   {}});
   }
 } // namespace dualcontact

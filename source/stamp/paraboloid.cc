@@ -21,7 +21,7 @@ namespace dualcontact
   void register_paraboloid(StampRegistry &registry)
   {
     registry.add({"paraboloid", "its Hertz approximation r^2/(2R)",
-                  [](const StampParameters &p) { return std::make_unique<Paraboloid>(p.radius); },
+                  [](const StampParameters &p, ParameterHandler &) { return std::make_unique<Paraboloid>(p.radius); },
                   {}});
   }
 } // namespace dualcontact

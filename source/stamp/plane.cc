@@ -16,7 +16,7 @@ namespace dualcontact
   void register_plane(StampRegistry &registry)
   {
     registry.add({"plane", "a rigid flat x3 = delta (to press a curved body onto)",
-                  [](const StampParameters &) { return std::make_unique<Plane>(); },
+                  [](const StampParameters &, ParameterHandler &) { return std::make_unique<Plane>(); },
                   {}});
   }
 } // namespace dualcontact

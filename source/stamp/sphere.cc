@@ -59,7 +59,7 @@ namespace dualcontact
   void register_sphere(StampRegistry &registry)
   {
     registry.add({"sphere", "a ball of radius R",
-                  [](const StampParameters &p) { return std::make_unique<Sphere>(p.radius); },
+                  [](const StampParameters &p, ParameterHandler &) { return std::make_unique<Sphere>(p.radius); },
                   {}});
   }
 } // namespace dualcontact

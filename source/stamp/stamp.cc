@@ -62,37 +62,39 @@ namespace dualcontact
     prm.declare_entry("Radius", "1", dealii::Patterns::Double(0),
                       "[L] R: radius of the sphere or paraboloid, or of the "
                       "flat punch.");
-    prm.declare_entry("Profile", "(x^2 + y^2) / (2 * R)", dealii::Patterns::Anything(),
-                      "[L] For Shape = expression: height f(x,y) >= 0 of the "
-                      "stamp surface above its lowest point, a muparser "
-                      "expression in x, y (and the constant R = Radius).");
+    stamp_registry().declare_parameters(prm);
     prm.leave_subsection();
   }
 
   void StampParameters::parse(ParameterHandler &prm, const EntryLocator &locate)
   {
     prm.enter_subsection("Stamp");
-    shape   = prm.get("Shape");
-    radius  = prm.get_double("Radius");
-    profile = prm.get("Profile");
-    prm.leave_subsection();
+    shape  = prm.get("Shape");
+    radius = prm.get_double("Radius");
     require(radius > 0, locate, "Stamp/Radius", "must be > 0");
     // A stamp that cannot be built (a profile that does not parse) is the
     // user's mistake: its constructor says which entry is at fault.
     try
       {
-        make_stamp(*this);
+        stamp = stamp_registry().create(shape, *this, prm);
+        prm.leave_subsection();
       }
     catch (const InputError &e)
       {
+        prm.leave_subsection();
         const std::string what = e.what();
         const auto        colon = what.find(": ");
         throw entry_error(locate, what.substr(0, colon), what.substr(colon + 2));
       }
   }
 
-  std::unique_ptr<Stamp> make_stamp(const StampParameters &parameters)
+  std::shared_ptr<const Stamp> make_stamp(const StampParameters &parameters)
   {
-    return stamp_registry().create(parameters.shape, parameters);
+    if (parameters.stamp)
+      return parameters.stamp;
+    ParameterHandler prm;
+    StampParameters::declare(prm);
+    prm.enter_subsection("Stamp");
+    return stamp_registry().create(parameters.shape, parameters, prm);
   }
 } // namespace dualcontact

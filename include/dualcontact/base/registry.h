@@ -23,7 +23,19 @@
 
 namespace dualcontact
 {
-  /** @brief Named factories of @p Product, made from @p Args. */
+  /** @brief What a plugin of kind @p Product says about itself, as data (none by default). */
+  template <typename Product>
+  struct PluginTraits
+  {
+    struct type
+    {};
+  };
+
+  /**
+   * @brief Named factories of @p Product, made from @p Args, each with the
+   * plugin's traits (PluginTraits<Product>::type), which can be asked for
+   * without making the plugin.
+   */
   template <typename Product, typename... Args>
   class Registry
   {
@@ -39,7 +51,22 @@ namespace dualcontact
       std::function<void(dealii::ParameterHandler &)> declare_parameters;
     };
 
-    void add(Entry entry) { entries.push_back(std::move(entry)); }
+    using Traits = typename PluginTraits<Product>::type;
+
+    void add(Entry entry, Traits traits = {})
+    {
+      entries.push_back(std::move(entry));
+      traits_of.push_back(traits);
+    }
+
+    /** @brief The traits @p name was registered with. */
+    const Traits &traits(const std::string &name) const
+    {
+      for (unsigned int i = 0; i < entries.size(); ++i)
+        if (entries[i].name == name)
+          return traits_of[i];
+      throw std::logic_error("no plugin named '" + name + "' (selection: " + selection() + ")");
+    }
 
     /** @brief "a|b|c", for Patterns::Selection. */
     std::string selection() const
@@ -76,7 +103,8 @@ namespace dualcontact
     }
 
   private:
-    std::vector<Entry> entries;
+    std::vector<Entry>  entries;
+    std::vector<Traits> traits_of;
 
     const Entry *find(const std::string &name) const
     {

@@ -155,7 +155,7 @@ namespace dualcontact
     const Vector<double> &point_areas() const { return surface.point_areas(); }
     unsigned int        n_points() const { return surface.n_points(); }
     unsigned int        n_components() const { return law.n_components(); }
-    double              friction_coefficient() const { return law.friction_coefficient(); }
+    FrictionBound       friction_bound() const { return law.friction_bound(); }
 
   protected:
     SurfaceOperator  &surface;

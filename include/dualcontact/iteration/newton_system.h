@@ -8,15 +8,15 @@
  *
  * With y = t - c r(t), the fixed point t = P(y) is, point by point:
  *  - separated (y_N >= 0): t = 0;
- *  - stick (|y_T| <= f |y_N|): r = 0, all components;
- *  - slip: r_N = 0 and t_T = f |y_N| y_T / |y_T|.
- * Linearised at the current y (the slip rule is homogeneous of degree one
- * in y, so the linearisation has no constant part), a slip point's
- * tangential traction splits along n = y_T / |y_T| and the normal m to it
- * in the tangent plane:
- *    n . t_T = -f t_N                      Coulomb's magnitude, exactly
- *    m . r_T + (1 - kappa)/(kappa c) m . t_T = 0,   kappa = f |y_N| / |y_T|
- * The first is eliminated (t_T = -f t_N n + s m), so a slip point carries
+ *  - stick (|y_T| <= b(|y_N|)): r = 0, all components;
+ *  - slip: r_N = 0 and t_T = b(|y_N|) y_T / |y_T|,
+ * with the disc's radius b(p) = g + f p (ContactLaw::friction_bound).
+ * Linearised at the current y, a slip point's tangential traction splits
+ * along n = y_T / |y_T| and the normal m to it in the tangent plane:
+ *    n . t_T = g - f t_N                   the disc's radius, exactly
+ *    m . r_T + (1 - kappa)/(kappa c) m . t_T = 0,   kappa = b(|y_N|) / |y_T|
+ * The first is eliminated (t_T = (g - f t_N) n + s m; g n is the one
+ * constant part, zero under Coulomb's law), so a slip point carries
  * the unknowns t_N and s and a stick point t: the system is r's linear part
  * (Formulation::apply_residual_linear) on those rows, unsymmetric under
  * friction and rolling.
@@ -42,9 +42,11 @@ namespace dualcontact
     std::vector<PointStatus>           status;
     std::vector<std::array<double, 2>> direction; ///< n at a slip point, tangent components
     std::vector<double>                rotation; ///< (1 - kappa)/(kappa c) at a slip point
+    FrictionBound                      bound;    ///< the friction disc's radius
 
-    /** @brief From the iterate @p t and its residual @p r, with step @p c and friction @p f. */
-    static NewtonSets from_iterate(const SurfaceField &t, const SurfaceField &r, double c, double f);
+    /** @brief From the iterate @p t and its residual @p r, with step @p c and the law's @p bound. */
+    static NewtonSets from_iterate(const SurfaceField &t, const SurfaceField &r, double c,
+                                   const FrictionBound &bound);
 
     /** @brief Before anything is known: sticking on half_overlap_contact() (scheme.h). */
     static NewtonSets from_overlap(const Vector<double> &gap);
@@ -64,8 +66,11 @@ namespace dualcontact
      */
     void solve(SurfaceField &t, const SurfaceField &r, double tolerance, bool relative);
 
-    /** @brief The unknowns -> the traction field they stand for (E). */
-    void expand(const Vector<double> &z, SurfaceField &t) const;
+    /**
+     * @brief The unknowns -> the traction field they stand for: E z, plus
+     * the slip points' constant g n @p with_constant.
+     */
+    void expand(const Vector<double> &z, SurfaceField &t, bool with_constant) const;
     /** @brief L z: the linearised rows at the unknowns @p z. */
     void apply(const Vector<double> &z, Vector<double> &out) const;
     /** @brief z ~ L^{-1} q, from the form's approximate inverse. */

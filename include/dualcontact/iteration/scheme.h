@@ -18,42 +18,64 @@
 
 namespace dualcontact
 {
+  /**
+   * @brief What a scheme can do, registered with it (Registry::traits):
+   * the scene check asks for these without making the scheme.
+   */
+  struct SchemeTraits
+  {
+    /** The largest stable step as a multiple of 2 / lambda_max (what 'fraction of stable limit' multiplies). */
+    double stable_step_factor = 1.;
+    /**
+     * The change |x^{N+1} - x^N| of a stable run never grows (first order:
+     * the projected step is an averaged map); the monitor's oscillation
+     * check depends on it.
+     */
+    bool monotone = false;
+    /** It uses the step rho (else no step estimate is made). */
+    bool uses_step = true;
+    /** It can step a law with tangential components (friction). */
+    bool handles_friction = true;
+    /**
+     * It converges when the residual's linear part is not symmetric (steady
+     * rolling solved directly: the difference along x1); momentum and
+     * conjugate directions need a symmetric one.
+     */
+    bool handles_unsymmetric = false;
+    /** It can step the dual form (the displacement bounded by the gap). */
+    bool handles_dual = true;
+    /** It needs the form's precondition() (Formulation). */
+    bool needs_preconditioner = false;
+    /**
+     * residual_by_linearity()'s r comes from a solve of the iterate itself,
+     * as exact as an evaluation: the driver does not evaluate the iterate
+     * that ends the run again.
+     */
+    bool residual_is_solved = false;
+    /**
+     * The first iterate starts from a contact set, so that a guess of it
+     * (Formulation::expect_contact, the nested start of app/nested_start.h)
+     * is used.
+     */
+    bool starts_from_contact_set = false;
+  };
+
+  class Scheme;
+  template <>
+  struct PluginTraits<Scheme>
+  {
+    using type = SchemeTraits;
+  };
+
   class Scheme
   {
   public:
+    explicit Scheme(const SchemeTraits &traits)
+      : traits(traits)
+    {}
     virtual ~Scheme() = default;
 
-    /**
-     * @brief The scheme's largest stable step as a multiple of 2 / lambda_max
-     * (what 'fraction of stable limit' multiplies).
-     */
-    virtual double stable_step_factor() const = 0;
-
-    /**
-     * @brief True when the change |x^{N+1} - x^N| of a stable run never grows
-     * (first order: the projected step is an averaged map); the monitor's
-     * oscillation check depends on it.
-     */
-    virtual bool monotone() const = 0;
-
-    /** @brief Whether the scheme uses the step rho (else no step estimate is made). */
-    virtual bool uses_step() const { return true; }
-
-    /** @brief Whether it can step a law with tangential components (friction). */
-    virtual bool handles_friction() const { return true; }
-
-    /**
-     * @brief Whether it converges when the residual's linear part is not
-     * symmetric (steady rolling solved directly: the difference along x1);
-     * momentum and conjugate directions need a symmetric one.
-     */
-    virtual bool handles_unsymmetric() const { return false; }
-
-    /** @brief Whether it can step the dual form (the displacement bounded by the gap). */
-    virtual bool handles_dual() const { return true; }
-
-    /** @brief Whether it needs the form's precondition() (Formulation). */
-    virtual bool needs_preconditioner() const { return false; }
+    const SchemeTraits traits;
 
     /** @brief Begin a run at @p x (forgets any momentum). */
     virtual void start(const SurfaceField &x) = 0;
@@ -82,12 +104,6 @@ namespace dualcontact
      */
     virtual bool first_iterate(Formulation &, SurfaceField &, SurfaceField &) { return false; }
 
-    /**
-     * @brief True when residual_by_linearity()'s r comes from a solve of
-     * the iterate itself, as exact as an evaluation: the driver does not
-     * evaluate the iterate that ends the run again.
-     */
-    virtual bool residual_is_solved() const { return false; }
 
     /**
      * @brief False when the last iterate was solved loosely (the active-set
@@ -96,12 +112,6 @@ namespace dualcontact
      */
     virtual bool iterate_may_end() const { return true; }
 
-    /**
-     * @brief True when the first iterate starts from a contact set, so that
-     * a guess of it (Formulation::expect_contact, the nested start of
-     * app/nested_start.h) is used.
-     */
-    virtual bool starts_from_contact_set() const { return false; }
   };
 
   /**

@@ -25,15 +25,21 @@ namespace dualcontact
   using dealii::Point;
   using dealii::Tensor;
 
-  /** @brief The Stamp subsection. */
+  class Stamp;
+
+  /**
+   * @brief The Stamp subsection: the shape, its size, and the stamp made
+   * from them and from the shape's own entries (its own subsection of
+   * Stamp, which the shape declares and reads itself).
+   */
   struct StampParameters
   {
     std::string shape; ///< a registered stamp name
     double      radius; ///< sphere/paraboloid radius R, or punch radius a [L]
-    std::string profile; ///< expression f(x,y) >= 0 of the stamp surface height [L]
+    std::shared_ptr<const Stamp> stamp = nullptr; ///< made by parse(); empty: make_stamp() makes one
 
     static void declare(ParameterHandler &prm);
-    /** @brief Reads the entries and builds the stamp once, so a bad profile is an input error. */
+    /** @brief Reads the entries and builds the stamp once, so that a bad entry is an input error. */
     void parse(ParameterHandler &prm, const EntryLocator &locate);
   };
 
@@ -93,11 +99,19 @@ namespace dualcontact
     }
   };
 
-  using StampRegistry = Registry<Stamp, const StampParameters &>;
+  /**
+   * @brief Stamps are made from the shape and size and from their own
+   * entries: the ParameterHandler is inside subsection Stamp, where each
+   * shape's registered declare function puts its own subsection.
+   */
+  using StampRegistry = Registry<Stamp, const StampParameters &, ParameterHandler &>;
 
   /** @brief Every stamp shape, by name. */
   const StampRegistry &stamp_registry();
 
-  /** @brief The stamp the scene describes. */
-  std::unique_ptr<Stamp> make_stamp(const StampParameters &parameters);
+  /**
+   * @brief The stamp the scene describes: the one parse() made, else one of
+   * that shape and size with its own entries at their defaults.
+   */
+  std::shared_ptr<const Stamp> make_stamp(const StampParameters &parameters);
 } // namespace dualcontact

@@ -3,7 +3,8 @@
 // Every contact law; each file of this folder defines its register_<name>.
 #define DUALCONTACT_CONTACT_LAWS(X, arg) \
   X(frictionless, arg)                  \
-  X(coulomb, arg)
+  X(coulomb, arg)                       \
+  X(tresca, arg)
 
 namespace dualcontact
 {

@@ -203,10 +203,9 @@ namespace dualcontact
     list.set("null space: dimension", int(modes.size()));
     list.set("null space: vectors", null_space->Values());
     // The AMG of few solves aggregates nodes rather than dofs: with the
-    // translations that builds in less time and memory (on step-42's mesh
-    // in fewer CG iterations too, on small meshes in 10-20 % more at about
-    // the same time); with the rotations it took 10-20 % more iterations
-    // and more time, which the many-solve schemes pay (doc/theory.md section 9).
+    // translations that builds in less time and memory; with the rotations
+    // it costs the many-solve schemes more iterations than it saves
+    // (doc/theory.md section 9).
     if (parameters.amg_modes == AmgModes::translations && space.rows_come_in_nodes())
       list.set("PDE equations", dim);
     amg.initialize(matrix, list);

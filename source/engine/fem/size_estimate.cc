@@ -38,9 +38,8 @@ namespace dualcontact
     const double dofs = dim * nodes_per_cell * cells;
     // The matrix (value and column index per entry) 5.5 times over: its
     // sparsity pattern while it is built, Epetra's copy, the AMG hierarchy,
-    // the constraints; a few vectors; a kilobyte per cell of mesh. The factor
-    // is measured: ball_block at 5 global levels (147027 dofs) peaks at
-    // 910 MB resident, estimated 1.1 GB (doc/gmsh.md).
+    // the constraints; a few vectors; a kilobyte per cell of mesh. The
+    // factor is fitted to measured peaks, on the safe side (doc/gmsh.md).
     const double bytes = dofs * row_entries * 12. * 5.5 + dofs * 8. * 12. + cells * 1024.;
     return {cells, dofs, bytes / 1048576.};
   }

@@ -17,7 +17,7 @@ namespace dualcontact
                       "(test reference, small M only); fft uses its Toeplitz "
                       "structure with zero-padded FFTs; automatic picks dense "
                       "for M <= 8 and fft otherwise (faster from M = 16 on, "
-                      "doc/benchmark_halfspace.md).");
+                      "benchmarks/halfspace/README.md).");
     prm.declare_entry("FFT planning", "estimate", dealii::Patterns::Selection("estimate|measure"),
                       "How FFTW makes its transform plans. estimate: from the "
                       "sizes alone, so identical runs give identical results to "
@@ -28,7 +28,7 @@ namespace dualcontact
                       "Threads per transform (FFTW's). Every MPI rank holds the "
                       "whole grid, so with a rank per core keep 1; one rank on "
                       "a 2-core machine can give each transform both cores "
-                      "(doc/scaling.md's preconditioned rows use 2). The last "
+                      "(benchmarks/scaling/README.md's preconditioned rows use 2). The last "
                       "bits may differ from 1.");
     prm.leave_subsection();
   }

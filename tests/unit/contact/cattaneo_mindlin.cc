@@ -33,7 +33,7 @@ namespace
   Outcome solve(const unsigned m, const ContactLaw &law)
   {
     const SurfaceGrid grid(1.0, m);
-    const auto        stamp = make_stamp(StampParameters{"paraboloid", R, ""});
+    const auto        stamp = make_stamp(StampParameters{"paraboloid", R});
     std::vector<Point<2>> points;
     for (unsigned k = 0; k < grid.n_cells(); ++k)
       points.push_back(grid.centre(k));

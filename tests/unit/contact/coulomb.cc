@@ -16,7 +16,7 @@ int main()
 {
   const auto law = test::coulomb(0.5);
   CHECK(law->n_components() == 3);
-  CHECK(law->friction_coefficient() == 0.5);
+  CHECK(law->friction_bound().slope == 0.5 && law->friction_bound().constant == 0);
 
   SurfaceField   x(4, 3);
   Vector<double> bound(4); // the primal bound: p <= 0

@@ -130,7 +130,7 @@ namespace
     ErringLooseSolves       body(grid, constraint, error_fraction);
     auto form   = make_formulation(Algorithm::dual, body, test::frictionless(), constraint.gap);
     auto scheme = scheme_registry().create("active set");
-    ConvergenceMonitor monitor(test::tight_settings(), scheme->monotone());
+    ConvergenceMonitor monitor(test::tight_settings(), scheme->traits.monotone);
     SurfaceField       x;
     form->initial_iterate(1., x);
     const auto r = run_iteration(*form, *scheme, monitor, 0., x,
@@ -143,7 +143,7 @@ namespace
 int main()
 {
   const std::vector<StampParameters> stamps = {
-    {"sphere", 1., ""}, {"flat punch", 0.3, ""}, {"expression", 1., "x^2 / 0.4 + y^2 / 4"}};
+    {"sphere", 1.}, {"flat punch", 0.3}, test::expression_stamp("x^2 / 0.4 + y^2 / 4")};
   unsigned int runs_moving_back = 0;
   for (const StampParameters &parameters : stamps)
     for (const unsigned int m : {32u, 64u})

@@ -23,8 +23,8 @@ int main()
         const unsigned plain_applications = s.body->n_applications;
         const unsigned applied_before     = s.body->n_applications;
         auto             scheme         = scheme_registry().create("conjugate gradient");
-        CHECK(!scheme->uses_step() && !scheme->handles_friction());
-        ConvergenceMonitor monitor(test::tight_settings(), scheme->monotone());
+        CHECK(!scheme->traits.uses_step && !scheme->traits.handles_friction);
+        ConvergenceMonitor monitor(test::tight_settings(), scheme->traits.monotone);
         SurfaceField       x;
         form->initial_iterate(1., x);
         const auto r = run_iteration(*form, *scheme, monitor, 0., x,

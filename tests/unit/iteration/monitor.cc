@@ -40,7 +40,7 @@ int main()
     ConvergenceMonitor       strict(settings, /*monotone_scheme=*/true);
     SurfaceField             x;
     primal->initial_iterate(1., x);
-    const double rho = 0.01 * scheme->stable_step_factor() * stable_step_limit(*primal);
+    const double rho = 0.01 * scheme->traits.stable_step_factor * stable_step_limit(*primal);
     const auto   misread =
       run_iteration(*primal, *scheme, strict, rho, x, [](const IterationRecord &, const SurfaceState &) {});
     CHECK(misread.diverged);

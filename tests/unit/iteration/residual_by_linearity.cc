@@ -31,7 +31,7 @@ namespace
           const bool evaluate_all)
   {
     auto               scheme = scheme_registry().create(scheme_name);
-    ConvergenceMonitor monitor(test::tight_settings(), scheme->monotone());
+    ConvergenceMonitor monitor(test::tight_settings(), scheme->traits.monotone);
     Run                out;
     form.initial_iterate(1., out.iterate);
     const unsigned before = s.body->n_applications;

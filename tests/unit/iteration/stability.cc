@@ -42,7 +42,7 @@ namespace
     MonitorSettings settings = test::tight_settings();
     settings.max_iterations  = cap;
     auto               scheme = scheme_registry().create("first order");
-    ConvergenceMonitor monitor(settings, scheme->monotone());
+    ConvergenceMonitor monitor(settings, scheme->traits.monotone);
     SurfaceField       x;
     form.initial_iterate(1., x);
     return run_iteration(form, *scheme, monitor, rho, x, [](const IterationRecord &, const SurfaceState &) {});
@@ -79,7 +79,7 @@ int main()
     // Below the whole grid's limit the projected step is an averaged map:
     // it converges. Above the contact set's limit the iteration is unstable
     // even near the solution: it must be caught, well before the cap. In
-    // between it is measured, not promised (doc/stability.md).
+    // between it is measured, not promised (benchmarks/stability/README.md).
     const auto below = first_order_at(*primal, 0.95 * 2 / lambda_full, 20000);
     const auto above = first_order_at(*primal, 1.05 * 2 / lambda_c, 20000);
     std::cout << "0.95 x 2/lambda_max: " << below.stop_reason << " after " << below.iterations

@@ -20,7 +20,7 @@ int main()
   primal->initial_iterate(1., x);
   auto at = [&](const double d, unsigned) {
     primal->set_gap(make_contact_constraint(s.points, *s.stamp, d, Condition::normal_gap).gap);
-    ConvergenceMonitor    monitor(test::tight_settings(), scheme->monotone());
+    ConvergenceMonitor    monitor(test::tight_settings(), scheme->traits.monotone);
     const IterationResult r =
       run_iteration(*primal, *scheme, monitor, rho, x, [](const IterationRecord &, const SurfaceState &) {});
     return DepthSolve{-primal->state().normal_traction().mean_value() * s.grid.side() * s.grid.side(), r};

@@ -41,7 +41,7 @@ namespace
 int main()
 {
   const Grid   grid;
-  const auto   ball = make_stamp(StampParameters{"sphere", 1., ""});
+  const auto   ball = make_stamp(StampParameters{"sphere", 1.});
   // The frame of c = -e3 is (-e3, e1, -e2): component 2 is -u_y.
   const auto frame = contact_frame(grid.constraint.direction[0]);
   CHECK_CLOSE(frame[1][0], 1., 1e-15);

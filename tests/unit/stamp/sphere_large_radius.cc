@@ -16,7 +16,7 @@ int main()
 {
   for (const double R : {1.0, 1e5, 1e10, 1e20, 1e30})
     {
-      const auto stamp = make_stamp({"sphere", R, ""});
+      const auto stamp = make_stamp({"sphere", R});
       for (const double r : {1e-3, 0.1, 0.5})
         {
           const double series = r * r / (2 * R) + std::pow(r, 4) / (8 * R * R * R);
@@ -36,7 +36,7 @@ int main()
         }
     }
   // Right at the rim and beyond it the profile is out of reach, not NaN.
-  const auto ball = make_stamp({"sphere", 1e20, ""});
+  const auto ball = make_stamp({"sphere", 1e20});
   CHECK(std::isfinite(ball->height(Point<2>(1e20, 0))));
   CHECK(std::isfinite(ball->height(Point<2>(2e20, 0))));
   return test::finish();

@@ -18,6 +18,25 @@
 
 namespace dualcontact
 {
+  /**
+   * @brief How much tangential traction a point in contact can carry: the
+   * radius of its friction disc, g + f p at the pressure p > 0 (Tresca's g,
+   * Coulomb's f), and none where the point is not pressed.
+   */
+  struct FrictionBound
+  {
+    double constant = 0; ///< g, a traction
+    double slope    = 0; ///< f, per unit pressure
+
+    double at(const double pressure) const { return pressure > 0 ? constant + slope * pressure : 0.; }
+    /** @brief The largest tangential force: g A + f P over the contact area A carrying P. */
+    double limit(const double normal_force, const double contact_area) const
+    {
+      return constant * contact_area + slope * normal_force;
+    }
+    bool any() const { return constant > 0 || slope > 0; }
+  };
+
   class ContactLaw
   {
   public:
@@ -26,8 +45,8 @@ namespace dualcontact
     /** @brief 1 (normal only) or 3 (normal and two tangential). */
     virtual unsigned int n_components() const = 0;
 
-    /** @brief f of a friction law; 0 without friction. */
-    virtual double friction_coefficient() const { return 0; }
+    /** @brief The friction disc's radius; none without friction. */
+    virtual FrictionBound friction_bound() const { return {}; }
 
     /**
      * @brief Project @p x in place: its normal component onto <= @p normal_bound
