@@ -250,14 +250,14 @@ namespace dualcontact
     // Profiles may need an operator application: every rank takes part.
     Columns columns;
     if (profile)
-      columns = engine.profile(state, constraint);
+      columns = engine.output().profile(state, constraint);
     write_iteration_fields(rec.iteration, state);
     write_checkpoint_if_due(rec.iteration, false);
     if (!root)
       return;
     progress.update(rec);
     // The centre pressure as summary.json reports it: the pressure field's value.
-    const double centre = engine.at_centre(engine.body().pressure_field(state.normal_traction()));
+    const double centre = engine.output().at_centre(engine.body().pressure_field(state.normal_traction()));
     if (history)
       history->write(rec, outcome.load_steps, outcome.depth, centre);
     if (profile)
@@ -282,11 +282,12 @@ namespace dualcontact
 
   void ContactSolve::write_iteration_fields(const unsigned int iteration, const SurfaceState &state)
   {
-    if (!fields_wanted(iteration) || !(root || engine.fields_on_every_rank()))
+    if (!fields_wanted(iteration) || !(root || engine.output().fields_on_every_rank()))
       return;
     try
       {
-        const std::string file = engine.write_fields(directory, state, constraint, field_label_of_iteration(iteration));
+        const std::string file =
+          engine.output().write_fields(directory, state, constraint, field_label_of_iteration(iteration));
         outcome.field_files.emplace_back(iteration, file);
       }
     catch (const OutputError &e)

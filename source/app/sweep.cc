@@ -97,10 +97,10 @@ namespace dualcontact
             value -= rolled;
         // The last point's fields are the run's final ones.
         const bool last = p + 1 == sweep.values.size();
-        if (!last && run.scene.output.write_vtu && (run.root || run.engine.fields_on_every_rank()))
+        if (!last && run.scene.output.write_vtu && (run.root || run.engine.output().fields_on_every_rank()))
           try
             {
-              point.field_file = run.engine.write_fields(run.directory, state,
+              point.field_file = run.engine.output().write_fields(run.directory, state,
                                                          run.solve.final_constraint(),
                                                          field_label_of_sweep_point(p + 1));
             }

@@ -38,7 +38,7 @@ namespace dualcontact
         const double radius       = plane_strain ? 0.5 * area : std::sqrt(area / M_PI);
         summary.add("total_force", force);
         summary.add("max_pressure", max_pressure);
-        summary.add("centre_pressure", context.engine.at_centre(pressure));
+        summary.add("centre_pressure", context.engine.output().at_centre(pressure));
         summary.add("contact_area", area);
         summary.add("contact_radius", radius);
         summary.add("in_contact", area > 0);

@@ -46,7 +46,7 @@ namespace dualcontact
     public:
       std::vector<std::string> execute(const RunContext &context, Summary &) override
       {
-        if (!context.scene.output.write_vtu || !(context.engine.fields_on_every_rank() || context.root))
+        if (!context.scene.output.write_vtu || !(context.engine.output().fields_on_every_rank() || context.root))
           return {};
         const bool sweep = context.scene.loading.sweep.active();
         std::vector<std::pair<double, std::string>> files = sweep ? sweep_files(context.outcome) :
@@ -57,7 +57,7 @@ namespace dualcontact
             const double last = sweep ? swept_value(context) : context.outcome.iterations;
             if (!sweep && !files.empty() && files.back().first >= last)
               files.pop_back();
-            files.emplace_back(last, context.engine.write_fields(context.directory, context.state,
+            files.emplace_back(last, context.engine.output().write_fields(context.directory, context.state,
                                                                  context.constraint));
           }
         if (context.root && !files.empty())

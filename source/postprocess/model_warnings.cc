@@ -65,7 +65,7 @@ namespace dualcontact
       std::vector<std::string> execute(const RunContext &context, Summary &summary) override
       {
         std::vector<std::pair<std::string, std::string>> found = context.outcome.warnings;
-        if (const auto edge = context.engine.edge_warning(context.state.sets); !edge.second.empty())
+        if (const auto edge = context.engine.output().edge_warning(context.state.sets); !edge.second.empty())
           found.push_back(edge);
         const auto  &scene = context.scene;
         const double nu    = scene.material.poisson_ratio;

@@ -14,7 +14,7 @@ namespace dualcontact
       std::vector<std::string> execute(const RunContext &context, Summary &) override
       {
         // Profiles may need an operator application: every rank takes part.
-        Columns columns = context.engine.profile(context.state, context.constraint);
+        Columns columns = context.engine.output().profile(context.state, context.constraint);
         if (const auto hertz = hertz_reference(context))
           {
             const double E_star = context.scene.material.contact_modulus();
@@ -32,7 +32,7 @@ namespace dualcontact
         // With friction, across the rolling direction too (the paper's Fig. 5).
         if (context.state.traction.n_components() > 1)
           {
-            const Columns across = context.engine.cross_profile(context.state, context.constraint);
+            const Columns across = context.engine.output().cross_profile(context.state, context.constraint);
             if (context.root && !across.empty())
               write_csv(context.directory + "/profile_across.csv", across);
           }

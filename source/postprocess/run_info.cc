@@ -64,7 +64,7 @@ namespace dualcontact
         summary.add("operator_applications", long(body.n_applications));
         summary.add("seconds_per_application",
                     body.n_applications ? body.application_seconds / body.n_applications : 0.);
-        context.engine.add_to_summary(summary);
+        context.engine.output().add_to_summary(summary);
         const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - out.started).count();
         summary.add("peak_memory_mb", proc_megabytes("/proc/self/status", "VmHWM:"));
@@ -75,7 +75,7 @@ namespace dualcontact
         summary.add("mpi_ranks", long(dealii::Utilities::MPI::n_mpi_processes(context.communicator)));
         if (!scene.output.print_timings)
           return {};
-        return {"wall time " + format_number(wall, 3) + " s; " + context.engine.timing_line()};
+        return {"wall time " + format_number(wall, 3) + " s; " + context.engine.output().timing_line()};
       }
     };
   } // namespace

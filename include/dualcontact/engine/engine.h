@@ -27,32 +27,16 @@
 
 namespace dualcontact
 {
-  class ContactEngine
+  /**
+   * @brief What a run reads off a body model once it has an answer: values
+   * and profiles of its surface fields, its field files, its warnings and
+   * its summary entries. The postprocessors reach it through
+   * ContactEngine::output().
+   */
+  class EngineOutput
   {
   public:
-    virtual ~ContactEngine() = default;
-
-    /** @brief "half-space" or "fem". */
-    virtual std::string name() const = 0;
-    /** @brief One line for the screen: the discretisation. */
-    virtual std::string describe() const = 0;
-
-    virtual SurfaceOperator &body() = 0;
-
-    /**
-     * @brief The constraint c . u <= g at the contact points for the stamp at
-     * approach @p depth; also hands the directions c to the body.
-     */
-    virtual ContactConstraint constraint_at(double depth) = 0;
-
-    /** @brief Forces and areas of a symmetric part model times this are the whole body's. */
-    virtual double symmetry_factor() const { return 1; }
-
-    /** @brief True for a 2D (plane strain) body: areas are lengths. */
-    virtual bool plane_strain() const { return false; }
-
-    /** @brief Radius of curvature of the body's own contact surface (0: flat). */
-    virtual double contact_surface_radius() const { return 0; }
+    virtual ~EngineOutput() = default;
 
     /** @brief The value of a contact-point field at the stamp axis. */
     virtual double at_centre(const Vector<double> &field) const = 0;
@@ -65,16 +49,6 @@ namespace dualcontact
      * line x1 = 0.5); empty where the engine has none.
      */
     virtual Columns cross_profile(const SurfaceState &, const ContactConstraint &) { return {}; }
-
-    /**
-     * @brief The points' positions and upstream neighbours for rolling along
-     * -x1 (loading/rolling.h); only engines that roll provide it (the scene
-     * checks refuse rolling elsewhere).
-     */
-    virtual RollingPath rolling_path() const
-    {
-      throw std::logic_error("the " + name() + " engine does not roll");
-    }
 
     /**
      * @brief Field files for ParaView (rank 0 or all ranks, as the engine
@@ -104,6 +78,47 @@ namespace dualcontact
 
     /** @brief One line of timings for the screen. */
     virtual std::string timing_line() const = 0;
+  };
+
+  class ContactEngine
+  {
+  public:
+    virtual ~ContactEngine() = default;
+
+    /** @brief "half-space" or "fem". */
+    virtual std::string name() const = 0;
+    /** @brief One line for the screen: the discretisation. */
+    virtual std::string describe() const = 0;
+
+    virtual SurfaceOperator &body() = 0;
+
+    /**
+     * @brief The constraint c . u <= g at the contact points for the stamp at
+     * approach @p depth; also hands the directions c to the body.
+     */
+    virtual ContactConstraint constraint_at(double depth) = 0;
+
+    /** @brief Forces and areas of a symmetric part model times this are the whole body's. */
+    virtual double symmetry_factor() const { return 1; }
+
+    /** @brief True for a 2D (plane strain) body: areas are lengths. */
+    virtual bool plane_strain() const { return false; }
+
+    /** @brief Radius of curvature of the body's own contact surface (0: flat). */
+    virtual double contact_surface_radius() const { return 0; }
+
+    /**
+     * @brief The points' positions and upstream neighbours for rolling along
+     * -x1 (loading/rolling.h); only engines that roll provide it (the scene
+     * checks refuse rolling elsewhere).
+     */
+    virtual RollingPath rolling_path() const
+    {
+      throw std::logic_error("the " + name() + " engine does not roll");
+    }
+
+    /** @brief What the postprocessors read of the body and write of its fields. */
+    virtual EngineOutput &output() = 0;
   };
 
   /** @brief Everything an engine is made from. */

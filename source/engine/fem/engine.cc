@@ -13,9 +13,11 @@ namespace dualcontact
   {
     /** A finite body meshed with finite elements. */
     template <int dim>
-    class FemEngine : public ContactEngine
+    class FemEngine : public ContactEngine, public EngineOutput
     {
     public:
+      EngineOutput &output() override { return *this; }
+
       explicit FemEngine(const EngineContext &context)
         : scene(context.scene)
         , stamp(context.stamp)

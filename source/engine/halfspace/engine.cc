@@ -26,9 +26,11 @@ namespace dualcontact
     }
 
     /** The elastic half-space on its square surface grid. */
-    class HalfSpaceEngine : public ContactEngine
+    class HalfSpaceEngine : public ContactEngine, public EngineOutput
     {
     public:
+      EngineOutput &output() override { return *this; }
+
       explicit HalfSpaceEngine(const EngineContext &context)
         : scene(context.scene)
         , stamp(context.stamp)
