@@ -85,7 +85,7 @@ namespace dualcontact
           known = known || k.key == key;
         if (!known)
           throw std::logic_error("summary key '" + key + "' is not in the summary schema "
-                                 "(source/output/summary_schema.cc)");
+                                 "(its writer declares it: Postprocessor::keys(), app/summary_keys.cc)");
       }
     out << "{\n";
     for (const auto &section : summary_sections())

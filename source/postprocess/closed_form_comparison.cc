@@ -8,6 +8,21 @@ namespace dualcontact
     class ClosedFormComparison : public Postprocessor
     {
     public:
+      /** The keys it writes: its part of summary.json's schema. */
+      std::vector<SummaryKey> keys() const override
+      {
+        return {
+          {"closed_form_total_force", "reference", "[S L^2]", "the flat punch's force 2 a E* delta"},
+          {"hertz_depth", "reference", "[L]", "the depth Hertz's theory is evaluated at"},
+          {"hertz_contact_radius", "reference", "[L]", "Hertz's contact radius"},
+          {"hertz_total_force", "reference", "[S L^2]", "Hertz's force"},
+          {"hertz_max_pressure", "reference", "[S]", "Hertz's largest pressure"},
+          {"error_total_force", "reference", "[-]", "total_force / hertz_total_force - 1"},
+          {"error_max_pressure", "reference", "[-]", "max_pressure / hertz_max_pressure - 1"},
+          {"error_contact_radius", "reference", "[-]", "contact_radius / hertz_contact_radius - 1"},
+        };
+      }
+
       std::vector<std::string> execute(const RunContext &context, Summary &summary) override
       {
         std::vector<std::string> lines;

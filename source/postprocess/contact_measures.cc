@@ -13,6 +13,20 @@ namespace dualcontact
     class ContactMeasures : public Postprocessor
     {
     public:
+      /** The keys it writes: its part of summary.json's schema. */
+      std::vector<SummaryKey> keys() const override
+      {
+        return {
+          {"total_force", "solution", "[S L^2]", "the normal force the stamp exerts"},
+          {"max_pressure", "solution", "[S]", "the largest contact pressure"},
+          {"centre_pressure", "solution", "[S]", "the contact pressure at the centre x1 = x2 = 0 of the contact plane"},
+          {"contact_area", "solution", "[L^2]", "the area in contact"},
+          {"contact_radius", "solution", "[L]", "the radius of a disc (half-width in 2d) of that area"},
+          {"in_contact", "solution", "bool", "whether any point is in contact"},
+          {"max_penetration", "solution", "[L]", "the largest violation of non-penetration at the end (0 when none)"},
+        };
+      }
+
       std::vector<std::string> execute(const RunContext &context, Summary &summary) override
       {
         const SurfaceState      &state      = context.state;

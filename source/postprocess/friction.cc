@@ -24,6 +24,23 @@ namespace dualcontact
     class Friction : public Postprocessor
     {
     public:
+      /** The keys it writes: its part of summary.json's schema. */
+      std::vector<SummaryKey> keys() const override
+      {
+        return {
+          {"friction_coefficient", "solution", "[-]", "Coulomb's f (0 under Tresca's law)"},
+          {"friction_bound", "solution", "[S]", "Tresca's g (0 under Coulomb's law)"},
+          {"friction_limit", "solution", "[S L^2]", "the largest tangential force the contact can carry, f P + g A; the force ratios are over it"},
+          {"tangential_force_x", "solution", "[S L^2]", "the tangential force along x1 the stamp exerts"},
+          {"tangential_force_y", "solution", "[S L^2]", "the tangential force along x2"},
+          {"tangential_force_ratio", "solution", "[-]", "|tangential force| / friction_limit"},
+          {"stick_area", "solution", "[L^2]", "the area that sticks"},
+          {"slip_area", "solution", "[L^2]", "the area that slips"},
+          {"stick_radius", "solution", "[L]", "the radius of a disc of the stick area (plane strain: the half-width of a strip)"},
+          {"cattaneo_mindlin_stick_radius", "reference", "[L]", "c = a (1 - Q/(f P))^(1/3) (plane strain: Cattaneo's strip, a (1 - Q/(f P))^(1/2)); not for 3d rolling, which has no closed form for it"},
+        };
+      }
+
       std::vector<std::string> execute(const RunContext &context, Summary &summary) override
       {
         const ContactLaw &law = *context.scene.contact.law;

@@ -19,6 +19,28 @@ namespace dualcontact
     class Rolling : public Postprocessor
     {
     public:
+      /** The keys it writes: its part of summary.json's schema. */
+      std::vector<SummaryKey> keys() const override
+      {
+        return {
+          {"rolling_mode", "run", "text", "creepage, kinematic or free (rolling scenes)"},
+          {"rolling_steps", "solver", "count", "rolling steps (marching method)"},
+          {"creepage_updates", "solver", "count", "creepage corrections of free rolling"},
+          {"longitudinal_creepage", "solution", "[-]", "xi, given or found (free rolling)"},
+          {"lateral_creepage", "solution", "[-]", "eta"},
+          {"spin_creepage", "solution", "[1/L]", "phi"},
+          {"creep_force_ratio_x", "solution", "[-]", "F_x / friction_limit"},
+          {"creep_force_ratio_y", "solution", "[-]", "F_y / friction_limit"},
+          {"carter_creepage", "reference", "[-]", "plane-strain rolling with a creepage (not a turning ball): Carter's xi = -f (a - a') / R for the force found, a' = a (1 - |F_x|/(f P))^(1/2) (doc/rolling.md)"},
+          {"closed_form_applies", "reference", "bool", "rolling: whether Kalker's linear theory (Carter's in plane strain) holds for this run: nu = 0.5 (no normal-tangential coupling), and for Kalker's |F_x| <= 0.1 f P; the screen says why not"},
+          {"kalker_linear_force_x", "reference", "[S L^2]", "Kalker's linear theory: -G* c^2 C11 xi, with c^2 = contact_area / pi and G* Kalker's combined shear modulus, 2 G for a rigid stamp (doc/rolling.md)"},
+          {"kalker_linear_force_y", "reference", "[S L^2]", "Kalker's linear theory: -G* c^2 C22 eta + G* c^3 C23 phi (the spin's sign: doc/conventions.md)"},
+          {"kalker_c11", "reference", "[-]", "Kalker's C11 at the scene's nu (the combined nu with an elastic stamp)"},
+          {"kalker_c22", "reference", "[-]", "Kalker's C22 at the scene's nu"},
+          {"kalker_c23", "reference", "[-]", "Kalker's C23 (spin) at the scene's nu"},
+        };
+      }
+
       std::vector<std::string> execute(const RunContext &context, Summary &summary) override
       {
         const RollingParameters &rolling = context.scene.loading.rolling;

@@ -30,6 +30,38 @@ namespace dualcontact
     class RunInfo : public Postprocessor
     {
     public:
+      /** The keys it writes: its part of summary.json's schema. */
+      std::vector<SummaryKey> keys() const override
+      {
+        return {
+          {"mpi_ranks", "run", "count", "MPI processes"},
+          {"glibc_tunables", "run", "text", "GLIBC_TUNABLES as the run had it (the dualcontact command adds glibc.malloc.hugetlb=1)"},
+          {"engine", "run", "text", "half-space or fem"},
+          {"body", "run", "text", "Body/Model"},
+          {"algorithm", "run", "text", "primal (on the pressure) or dual (on the normal displacement)"},
+          {"condition", "run", "text", "the non-penetration condition (4.1): normal gap or linearized"},
+          {"law", "run", "text", "the contact law: frictionless, coulomb or tresca"},
+          {"scheme", "run", "text", "the iteration scheme (Solver/Scheme)"},
+          {"stamp", "run", "text", "Stamp/Shape"},
+          {"loading", "run", "text", "depth or force control"},
+          {"contact_points", "mesh", "count", "surface points the iteration works on (grid cells or S_c nodes)"},
+          {"converged", "solver", "bool", "whether the stopping rule was met"},
+          {"stop_reason", "solver", "text", "the stopping rule that ended the run, or what stopped it"},
+          {"iterations", "solver", "count", "iterations, over all load and rolling steps"},
+          {"nested_start_iterations", "solver", "text", "the nested start's coarser solves, coarsest first: their iterations (not in iterations)"},
+          {"nested_start_contact_nodes", "solver", "text", "the nested start's coarser solves, coarsest first: their contact nodes"},
+          {"load_steps", "solver", "count", "load steps (force control: depth updates)"},
+          {"step_size", "solver", "[S/L] or [L/S]", "the step rho used: [S/L] primal, [L/S] dual"},
+          {"operator_applications", "solver", "count", "applications of the body's Green's operator (FEM: elastic solves through the surface operator)"},
+          {"depth", "solution", "[L]", "the indentation delta (found by force control)"},
+          {"seconds_per_application", "timings", "[s]", "one application of the Green's operator"},
+          {"contact_solve_seconds", "timings", "[s]", "the contact iteration, setup excluded"},
+          {"wall_seconds", "timings", "[s]", "the whole run"},
+          {"peak_memory_mb", "timings", "[MB]", "the largest resident memory of rank 0"},
+          {"huge_page_mb", "timings", "[MB]", "rank 0's memory on transparent huge pages at the end"},
+        };
+      }
+
       std::vector<std::string> execute(const RunContext &context, Summary &summary) override
       {
         const auto        &scene = context.scene;

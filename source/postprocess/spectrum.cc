@@ -20,6 +20,21 @@ namespace dualcontact
     class SpectrumReport : public Postprocessor
     {
     public:
+      /** The keys it writes: its part of summary.json's schema. */
+      std::vector<SummaryKey> keys() const override
+      {
+        return {
+          {"spectrum_steps", "solver", "count", "Lanczos steps the spectrum measure took (at most Output/Spectrum steps; fewer when it found an invariant subspace, and then exact)"},
+          {"lambda_min", "solver", "[L/S] or [S/L]", "the smallest eigenvalue of the iteration's linear part on the whole surface: compliance [L/S] primal, stiffness [S/L] dual"},
+          {"lambda_max", "solver", "[L/S] or [S/L]", "its largest eigenvalue there; 2 / lambda_max bounds the first-order step"},
+          {"condition_number", "solver", "[-]", "lambda_max / lambda_min (Lanczos: a lower bound)"},
+          {"moving_points", "solver", "count", "points that move at the solution: in contact (primal), out of contact (dual)"},
+          {"moving_lambda_min", "solver", "[L/S] or [S/L]", "the smallest eigenvalue of the linear part restricted to the moving points"},
+          {"moving_lambda_max", "solver", "[L/S] or [S/L]", "the largest one there: the step's stability near the solution"},
+          {"moving_condition_number", "solver", "[-]", "their ratio: how much round-off in the data can grow in the answer"},
+        };
+      }
+
       std::vector<std::string> execute(const RunContext &context, Summary &summary) override
       {
         const unsigned int steps = context.scene.output.spectrum_steps;

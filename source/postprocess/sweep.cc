@@ -79,6 +79,18 @@ namespace dualcontact
     class Sweep : public Postprocessor
     {
     public:
+      /** The keys it writes: its part of summary.json's schema. */
+      std::vector<SummaryKey> keys() const override
+      {
+        return {
+          {"sweep_quantity", "sweep", "text", "Loading/Sweep/Quantity: the entry stepped through"},
+          {"sweep_values", "sweep", "count", "the values Loading/Sweep/Values lists"},
+          {"sweep_points_solved", "sweep", "count", "the points solved (all, unless one did not converge); the other sections hold the last"},
+          {"sweep_table", "sweep", "text", "the table of the points, a row each: sweep.csv"},
+          {"sweep_plot", "sweep", "text", "their curve, force over depth or creep force over creepage: sweep.svg"},
+        };
+      }
+
       std::vector<std::string> execute(const RunContext &context, Summary &summary) override
       {
         const SweepParameters &sweep = context.scene.loading.sweep;

@@ -15,6 +15,7 @@
 #include <dualcontact/loading/rolling.h>
 #include <dualcontact/output/files.h>
 #include <dualcontact/output/summary.h>
+#include <dualcontact/output/summary_schema.h>
 #include <dualcontact/parameters/scene.h>
 
 #include <deal.II/base/timer.h>
@@ -133,6 +134,9 @@ namespace dualcontact
   };
 
   std::unique_ptr<ContactEngine> make_halfspace_engine(const EngineContext &context);
+  /** @brief The keys each engine's EngineOutput::add_to_summary writes: its part of summary.json's schema. */
+  std::vector<SummaryKey> halfspace_summary_keys();
+  std::vector<SummaryKey> fem_summary_keys();
   std::unique_ptr<ContactEngine> make_fem_engine(const EngineContext &context);
 
   /** @brief The engine the scene's Body/Model asks for. */

@@ -3,10 +3,12 @@
 /**
  * @file
  * @brief The schema of summary.json: every key the program may write, the
- * section it is written in, its unit and its meaning. One table serves the
- * writer (which nests the keys by section and refuses a key the table does
- * not know) and the document (`dualcontact --summary-schema` prints it as
- * the tables of doc/summary.md, which a test holds equal).
+ * section it is written in, its unit and its meaning. Each writer declares
+ * its own keys (Postprocessor::keys(), the engines' *_summary_keys(), the
+ * run record); summary_schema() gathers them (app/summary_keys.cc). It
+ * serves the writer (which nests the keys by section and refuses a key no
+ * one declared) and the document (`dualcontact --summary-schema` prints it
+ * as the tables of doc/summary.md, which a test holds equal).
  */
 
 #include <ostream>
@@ -32,7 +34,10 @@ namespace dualcontact
   /** @brief The sections, in the order summary.json writes them. */
   const std::vector<SummarySection> &summary_sections();
 
-  /** @brief Every key, section by section, in the order summary.json writes them. */
+  /**
+   * @brief Every key, section by section, in the order summary.json writes
+   * them: the run record's, the engines', then each postprocessor's.
+   */
   const std::vector<SummaryKey> &summary_schema();
 
   /** @brief The warning codes summary.json's "warnings" may carry, with their meaning. */

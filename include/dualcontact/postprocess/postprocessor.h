@@ -11,6 +11,7 @@
 
 #include <dualcontact/engine/engine.h>
 #include <dualcontact/iteration/monitor.h>
+#include <dualcontact/output/summary_schema.h>
 #include <dualcontact/postprocess/closed_forms.h>
 
 #include <chrono>
@@ -83,6 +84,11 @@ namespace dualcontact
     virtual ~Postprocessor() = default;
     /** @brief Add keys to @p summary; return the lines for the screen. */
     virtual std::vector<std::string> execute(const RunContext &context, Summary &summary) = 0;
+    /**
+     * @brief The keys execute() writes, with their section, unit and
+     * meaning: its part of summary.json's schema (output/summary_schema.h).
+     */
+    virtual std::vector<SummaryKey> keys() const { return {}; }
   };
 
   /** @brief Every postprocessor, in the order their lines appear. */

@@ -301,6 +301,27 @@ namespace dualcontact
     };
   } // namespace
 
+  std::vector<SummaryKey> fem_summary_keys()
+  {
+    return {
+      {"dimension", "mesh", "count", "2 (plane strain) or 3 (FEM)"},
+      {"degree", "mesh", "count", "the finite elements' polynomial degree"},
+      {"elements", "mesh", "text", "the element family, as \"Q1 hexahedra\" or \"P2 tetrahedra\""},
+      {"dofs", "mesh", "count", "displacement unknowns"},
+      {"contact_nodes", "mesh", "count", "nodes of the candidate contact surface S_c"},
+      {"symmetry_factor", "mesh", "[-]", "the share of the body modelled is 1/symmetry_factor; forces and areas are for the whole body"},
+      {"linear_solver", "solver", "text", "the FEM linear solver"},
+      {"elastic_solves", "solver", "count", "FEM elastic solves, the step estimate's included"},
+      {"green_self_factor", "solver", "[-]", "FEM dual preconditioned with the half-space compliance: its self terms' factor, fitted to the body (doc/theory.md section 7; 0 when unused)"},
+      {"linear_iterations", "solver", "count", "linear solver iterations over all elastic solves"},
+      {"first_solve_iterations", "solver", "count", "FEM: CG iterations of the first (cold) elastic solve (0 with the direct solver); linear_iterations over it is the contact solve's cost in cold solves"},
+      {"setup_seconds", "timings", "[s]", "FEM: mesh, dofs and constraints"},
+      {"assembly_seconds", "timings", "[s]", "FEM: matrices and preconditioners"},
+      {"solve_seconds", "timings", "[s]", "FEM: all elastic solves"},
+      {"first_solve_seconds", "timings", "[s]", "FEM: the first (cold) elastic solve"},
+    };
+  }
+
   std::unique_ptr<ContactEngine> make_fem_engine(const EngineContext &context)
   {
     if (context.scene.body.fe.dimension == 2)

@@ -254,6 +254,18 @@ namespace dualcontact
     };
   } // namespace
 
+  std::vector<SummaryKey> halfspace_summary_keys()
+  {
+    return {
+      {"grid_cells_per_side", "mesh", "count", "M, the half-space grid's cells per side"},
+      {"grid_side", "mesh", "[L]", "the half-space grid's side length"},
+      {"influence_application", "mesh", "text", "how [B] is applied: fft or dense"},
+      {"cg_iterations", "solver", "count", "conjugate-gradient iterations of the half-space dual (inverse of [B])"},
+      {"operator_setup_seconds", "timings", "[s]", "half-space: building [B]"},
+      {"operator_memory_mb", "timings", "[MB]", "half-space: [B]'s memory"},
+    };
+  }
+
   std::unique_ptr<ContactEngine> make_halfspace_engine(const EngineContext &context)
   {
     return std::make_unique<HalfSpaceEngine>(context);
