@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The FEM volume output's tensor and vectors (volume_00.*.vtu in DIR; or,
-for a half-space run, the vectors of surface.vtu):
+for a half-space run, the vectors of surface.vti):
 
   check_fem_vectors.py DIR [--slip] [--stress]
 
@@ -38,7 +38,7 @@ def expect(ok, message):
 pieces = sorted(glob.glob(os.path.join(directory, "volume_00.*.vtu")))
 half_space = not pieces
 if half_space:
-    pieces = [os.path.join(directory, "surface.vtu")]
+    pieces = [os.path.join(directory, "surface.vti")]
 expect(all(os.path.exists(p) for p in pieces), f"field files {pieces}")
 for piece in pieces:
     a = vtu_arrays.arrays(piece)

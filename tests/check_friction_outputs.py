@@ -29,10 +29,10 @@ if not bad:
     for key in ["tangential_force_x", "total_force", "stick_area"]:
         if abs(s[key] / reference[key] - 1) > 0.01:
             bad.append(f"{key}: {s[key]} in steps against {reference[key]} in one")
-vtu = open(os.path.join(out, "surface.vtu")).read()
+vtu = open(os.path.join(out, "surface.vti")).read()
 for field in ["traction_t1", "traction_t2", "status"]:
     if f'Name="{field}"' not in vtu:
-        bad.append(f"surface.vtu lacks {field}")
+        bad.append(f"surface.vti lacks {field}")
 header = next(csv.reader(open(os.path.join(out, "profile_final.csv"))))
 if "traction_t1" not in header:
     bad.append("profile_final.csv lacks traction_t1")

@@ -1,13 +1,16 @@
 #!/usr/bin/python3
-"""A grid whose influence operator cannot be allocated (M = 2048 under a
-1.5 GB address-space limit) is refused with a message naming the entry and
-the memory it needs (exit 2): before it is built when the estimate exceeds
-the address space left, else when the allocation fails after saying how
-much it is about to build; it used to end in a segmentation fault.
+"""A grid whose run cannot be had (M = 4096, about 4.5 GB, under a 1.5 GB
+address-space limit) is refused with a message naming the entry and the
+memory it needs (exit 2): before anything of the grid's size is made when
+the estimate exceeds the address space left, else when the operator's
+allocation fails after saying how much it is about to build; it used to end
+in a segmentation fault, later in an out-of-memory exit while making the
+contact points.
 
   check_memory_limit.py DUALCONTACT TOP
 """
 import os
+import re
 import resource
 import subprocess
 import sys
@@ -22,7 +25,7 @@ def limited():
 
 try:
     run = subprocess.run([dc, "--output", os.path.join(os.path.dirname(dc), "memory_limit_out"),
-                          "--set", "Body/Half-space/Grid cells per side=2048",
+                          "--set", "Body/Half-space/Grid cells per side=4096",
                           os.path.join(top, "prm", "ball_halfspace.prm")],
                          preexec_fn=limited, capture_output=True, text=True, timeout=600)
 except (ValueError, OSError) as e:
@@ -30,10 +33,11 @@ except (ValueError, OSError) as e:
     sys.exit(0)
 print(run.stdout[-400:], run.stderr[-400:])
 # Refused before it is built (the estimate against the address space left),
-# or when the allocation failed after "building [B] ... about 512 MB".
-named = "entry 'Body/Half-space/Grid cells per side': 2048 needs about 512 MB per rank" in run.stderr
+# or when the allocation failed after "4096 x 4096 cells, about ... MB".
+named = re.search(r"entry 'Body/Half-space/Grid cells per side': 4096 needs about [0-9]+ MB per rank "
+                  r"\(the influence operator 768 MB, the iteration's fields the rest\)", run.stderr)
 before = "more than the" in run.stderr and "this run may still take" in run.stderr
-after = "about 512 MB" in run.stdout and "that much memory could not be had" in run.stderr
+after = "4096 x 4096 cells, about" in run.stdout and "that much memory could not be had" in run.stderr
 ok = run.returncode == 2 and named and (before or after)
 if not ok and "MPI rank(s)" not in run.stdout:
     # It never reached the operator: the libraries alone want more here.

@@ -79,7 +79,7 @@ def main(argv):
     elif what == "outputs":
         d = argv[2]
         for name, needed in (("profile_across.csv", "slip_t1"), ("profile_final.csv", "slip_t1"),
-                             ("surface.vtu", 'Name="slip_t1"')):
+                             ("surface.vti", 'Name="slip_t1"')):
             if needed not in open(f"{d}/{name}").read():
                 fail(f"{name} lacks {needed}")
         s = summary(d)

@@ -34,10 +34,10 @@ for arg in sys.argv[2:]:
             if (column in header) != (what == "profile-has"):
                 bad.append(f"profile_final.csv {'lacks' if what == 'profile-has' else 'has'} {column}")
     elif what in ("vtu-has", "vtu-lacks"):
-        vtu = open(f"{d}/surface.vtu").read()
+        vtu = open(f"{d}/surface.vti").read()
         for field in items:
             if (f'Name="{field}"' in vtu) != (what == "vtu-has"):
-                bad.append(f"surface.vtu {'lacks' if what == 'vtu-has' else 'has'} {field}")
+                bad.append(f"surface.vti {'lacks' if what == 'vtu-has' else 'has'} {field}")
     else:
         bad.append(f"unknown check {arg}")
 print("\n".join(bad) if bad else "all recorded as expected")

@@ -6,7 +6,7 @@ coupling), from its output directory OUT:
 
 - the disc: every slip point carries |t_T| = g to 1e-6, every stick point
   at most g, and no point outside contact any tangential traction
-  (surface.vtu);
+  (surface.vti);
 - the summary: friction_coefficient 0, friction_bound g, friction_limit =
   g times the contact area (no share of the normal force), Q at most it,
   and every number finite (nothing was divided by a friction coefficient);
@@ -31,7 +31,7 @@ parser.add_argument("--same-as", nargs="*", default=[])
 args = parser.parse_args()
 
 s = dualcontact.load_summary(args.out)
-fields = vtu_arrays.arrays(os.path.join(args.out, "surface.vtu"))
+fields = vtu_arrays.arrays(os.path.join(args.out, "surface.vti"))
 bad = []
 status, pressure = fields["status"], fields["pressure"]
 tangent = [math.hypot(a, b) for a, b in zip(fields["traction_t1"], fields["traction_t2"])]

@@ -12,7 +12,7 @@ output directory DIR:
       every point surface_points.csv reports sticking has no slip (below
       1e-3 of the largest), and with full-slip none sticks at all;
   check_user_answers.py vectors DIR
-      surface.vtu carries the traction and the slip as vectors, of the
+      surface.vti carries the traction and the slip as vectors, of the
       lengths of their contact-frame components (pressure, traction_t1,
       traction_t2; slip_t1, slip_t2), and the traction points into the
       body (x3 > 0) where the pressure is;
@@ -58,9 +58,9 @@ def stick_means_no_slip(d, full_slip=None):
 
 
 def vectors(d):
-    a = vtu_arrays.arrays(os.path.join(d, "surface.vtu"))
+    a = vtu_arrays.arrays(os.path.join(d, "surface.vti"))
     if "traction" not in a or "slip" not in a:
-        return ["surface.vtu lacks the traction or slip vector"]
+        return ["surface.vti lacks the traction or slip vector"]
     t, s, n = a["traction"], a["slip"], len(a["pressure"])
     worst, inward = 0., True
     for k in range(n):
@@ -76,7 +76,7 @@ def vectors(d):
 
 def pressure_not_tensile(d):
     lowest = {}
-    for piece in glob.glob(os.path.join(d, "volume_*.vtu")) + glob.glob(os.path.join(d, "surface*.vtu")):
+    for piece in glob.glob(os.path.join(d, "volume_*.vtu")) + glob.glob(os.path.join(d, "surface*.vti")):
         lowest[os.path.basename(piece)] = min(vtu_arrays.arrays(piece)["pressure"])
     rows = list(csv.DictReader(open(os.path.join(d, "profile_final.csv"))))
     lowest["profile_final.csv"] = min(float(r["pressure"]) for r in rows)

@@ -46,7 +46,7 @@ def whole(directory):
             width = len(lines[0].split(","))
             if not text.endswith("\n") or any(len(l.split(",")) != width for l in lines):
                 fail(f"{name} is cut")
-        elif name.endswith(".vtu") and "</VTKFile>" not in text:
+        elif name.endswith((".vtu", ".vti")) and "</VTKFile>" not in text:
             fail(f"{name} is cut")
     return summary
 
@@ -69,14 +69,14 @@ def full_disk(dc, top):
             print(f"{size_kb:4d} kB: exit {run.returncode}, files {files}")
             if left:
                 fail(f"temporaries left behind: {left}")
-            complete = "surface.vtu" in files and summary is not None
+            complete = "surface.vti" in files and summary is not None
             if complete and run.returncode != 0:
                 fail(f"all files written, yet exit {run.returncode}: {run.stderr}")
             if not complete and run.returncode != 6:
                 fail(f"a file is missing, yet exit {run.returncode} (expected 6): {run.stderr}")
-            if summary is not None and "surface.vtu" not in files:
-                if not any("surface.vtu" in w for w in dualcontact.warning_messages(summary)):
-                    fail("summary.json does not say that surface.vtu is missing")
+            if summary is not None and "surface.vti" not in files:
+                if not any("surface.vti" in w for w in dualcontact.warning_messages(summary)):
+                    fail("summary.json does not say that surface.vti is missing")
                 summary_but_missing += 1
         finally:
             subprocess.run(["umount", mount])

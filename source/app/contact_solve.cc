@@ -257,7 +257,9 @@ namespace dualcontact
       return;
     progress.update(rec);
     // The centre pressure as summary.json reports it: the pressure field's value.
-    const double centre = engine.output().at_centre(engine.body().pressure_field(state.normal_traction()));
+    // (A normal component alone is the traction's values: not copied out.)
+    const double centre = engine.output().at_centre(engine.body().pressure_field(
+      state.traction.n_components() == 1 ? state.traction.values() : state.normal_traction()));
     if (history)
       history->write(rec, outcome.load_steps, outcome.depth, centre);
     if (profile)

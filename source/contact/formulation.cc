@@ -10,7 +10,7 @@ namespace dualcontact
     : surface(body)
     , law(law)
     , gap(gap)
-    , tangential_target(gap.size(), law.n_components())
+    , tangential_target(law.n_components() > 1 ? gap.size() : 0, law.n_components()) // read for j >= 1 only
   {}
 
   void Formulation::classify(const std::vector<bool> &in_contact, const SurfaceField &r)

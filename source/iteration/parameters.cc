@@ -46,7 +46,8 @@ namespace dualcontact
     const auto &schemes = scheme_registry();
     prm.declare_entry("Scheme", "automatic", Selection("automatic|" + schemes.selection()),
                       "The difference scheme for p' = P{Phi} (Section 3). automatic: the "
-                      "fastest that applies to the scene (active set without friction, "
+                      "fastest that applies to the scene (without friction: preconditioned "
+                      "conjugate gradient on the half-space, active set on a finite body; "
                       "semismooth newton for friction at rest, anderson for rolling); " +
                         schemes.documentation() +
                         ". 'fraction of stable limit' refers to the chosen "

@@ -135,8 +135,8 @@ namespace dualcontact
   {
     static const std::regex ours(
       "(history\\.csv|log\\.txt|parameters\\.prm|input\\.(prm|json)|summary\\.json|"
-      "profile_(final|across|iteration_[0-9]+)\\.csv|surface(_points\\.csv|\\.vtu)|"
-      "surface_(iteration|point)_[0-9]+\\.vtu|fields\\.pvd|checkpoint\\.txt|sweep\\.(csv|svg)|"
+      "profile_(final|across|iteration_[0-9]+)\\.csv|surface(_points\\.csv|\\.vt[iu])|"
+      "surface_(iteration|point)_[0-9]+\\.vt[iu]|fields\\.pvd|checkpoint\\.txt|sweep\\.(csv|svg)|"
       "volume_(iteration_|point_)?[0-9]+(\\.[0-9]+\\.vtu|\\.pvtu))");
     unsigned int    removed = 0;
     std::error_code error;

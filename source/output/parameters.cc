@@ -15,11 +15,12 @@ namespace dualcontact
                       "[-] Iterations N whose profiles along the diameter are "
                       "written besides the final one (Fig. 2 of the paper).");
     prm.declare_entry("Write VTU", "true", dealii::Patterns::Bool(),
-                      "Write the fields as VTU for ParaView (half-space: the surface; "
-                      "FEM: the body), with fields.pvd to step through them.");
+                      "Write the fields for ParaView (half-space: the surface grid as "
+                      "VTK ImageData, surface.vti; FEM: the body as VTU pieces), with "
+                      "fields.pvd to step through them.");
     prm.declare_entry("Field iterations", "", dealii::Patterns::List(dealii::Patterns::Integer(1)),
                       "[-] Iterations N whose VTU fields are written besides the final "
-                      "ones (surface_iteration_N.vtu or volume_iteration_N.pvtu), all "
+                      "ones (surface_iteration_N.vti or volume_iteration_N.pvtu), all "
                       "listed in fields.pvd by iteration. Empty: the final fields only.");
     prm.declare_entry("Progress interval", "2", dealii::Patterns::Double(0),
                       "[s] While the iteration runs, a line on the screen at most "

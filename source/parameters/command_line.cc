@@ -305,6 +305,15 @@ namespace dualcontact
       return locate_entry(file, entry);
     };
     check_number_magnitudes(prm, known, locate);
+    // A height map's file is relative to the scene file's folder, as a
+    // mesh file is: made absolute here, so parameters.prm reruns as it is.
+    prm.enter_subsection("Stamp");
+    prm.enter_subsection("Height map");
+    const std::filesystem::path height_map(prm.get("File"));
+    if (!height_map.empty() && height_map.is_relative())
+      prm.set("File", (std::filesystem::absolute(file).parent_path() / height_map).string());
+    prm.leave_subsection();
+    prm.leave_subsection();
     scene.parse(prm, locate);
     return locate;
   }

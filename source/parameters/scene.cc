@@ -8,13 +8,17 @@ namespace dualcontact
     /**
      * @brief What Solver/Scheme = automatic stands for: the scheme that
      * reaches the answer in the least time on this kind of scene
-     * (benchmarks/newton/README.md, benchmarks/scaling/counts.md). On rolling, the
-     * Newton step's linear solves cost as much as Anderson's whole run.
+     * (benchmarks/newton/README.md, benchmarks/scaling/counts.md,
+     * benchmarks/halfspace_scale/README.md). On rolling, the Newton step's
+     * linear solves cost as much as Anderson's whole run. On the half-space
+     * each active set is itself solved by conjugate gradients, so the
+     * preconditioned conjugate gradients, which move the set as they go,
+     * need fewer applications of [B] (a fifth of them at M = 1024).
      */
-    std::string fastest_scheme(const bool friction, const bool rolling)
+    std::string fastest_scheme(const bool friction, const bool rolling, const Engine engine)
     {
       if (!friction)
-        return "active set";
+        return engine == Engine::half_space ? "preconditioned conjugate gradient" : "active set";
       return rolling ? "anderson" : "semismooth newton";
     }
   } // namespace
@@ -122,7 +126,7 @@ namespace dualcontact
     output.parse(prm);
 
     if (solver.scheme_is_automatic)
-      solver.scheme = fastest_scheme(contact.law->n_components() > 1, loading.rolling.rolls());
+      solver.scheme = fastest_scheme(contact.law->n_components() > 1, loading.rolling.rolls(), body.engine);
     check_friction(*this, locate);
     check_scheme(*this, locate);
     check_finite_body(*this, locate);

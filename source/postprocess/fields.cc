@@ -1,6 +1,8 @@
 #include <dualcontact/output/files.h>
 #include <dualcontact/postprocess/postprocessor.h>
 
+#include <chrono>
+
 namespace dualcontact
 {
   namespace
@@ -44,10 +46,17 @@ namespace dualcontact
     class Fields : public Postprocessor
     {
     public:
-      std::vector<std::string> execute(const RunContext &context, Summary &) override
+      std::vector<SummaryKey> keys() const override
+      {
+        return {{"field_files_seconds", "timings", "[s]",
+                 "writing the final field files and fields.pvd (Output/Write VTU)"}};
+      }
+
+      std::vector<std::string> execute(const RunContext &context, Summary &summary) override
       {
         if (!context.scene.output.write_vtu || !(context.engine.output().fields_on_every_rank() || context.root))
           return {};
+        const auto start = std::chrono::steady_clock::now();
         const bool sweep = context.scene.loading.sweep.active();
         std::vector<std::pair<double, std::string>> files = sweep ? sweep_files(context.outcome) :
                                                                     context.outcome.field_files;
@@ -62,6 +71,8 @@ namespace dualcontact
           }
         if (context.root && !files.empty())
           write_pvd_record(context.directory + "/fields.pvd", files);
+        summary.add("field_files_seconds",
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
         return {};
       }
     };

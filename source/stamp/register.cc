@@ -7,7 +7,8 @@
   X(paraboloid, arg)               \
   X(flat_punch, arg)               \
   X(plane, arg)                    \
-  X(expression, arg)
+  X(expression, arg)               \
+  X(height_map, arg)
 
 namespace dualcontact
 {

@@ -2,7 +2,7 @@
 #include <dualcontact/engine/halfspace/operator.h>
 #include <dualcontact/output/files.h>
 #include <dualcontact/output/friction_fields.h>
-#include <dualcontact/output/surface_vtu.h>
+#include <dualcontact/output/surface_vti.h>
 
 #include <dualcontact/base/memory.h>
 
@@ -39,29 +39,34 @@ namespace dualcontact
         , use_fft(scene.body.half_space.use_fft())
       {
         dealii::TimerOutput::Scope scope(context.timer, "half-space: influence operator");
-        for (unsigned int k = 0; k < grid.n_cells(); ++k)
-          points.push_back(grid.centre(k));
-        const ContactConstraint first = constraint_for(scene.loading.depth);
         // [B] needs its 3 x 3 blocks wherever the constraint or the law has
-        // tangential parts (the operator decides the same way).
-        const unsigned int blocks = first.normal_only && scene.contact.law->n_components() == 1 ? 1 : 3;
-        const double megabytes =
+        // tangential parts (the operator decides the same way, from the
+        // constraint; the normal-gap condition's is -e3 everywhere).
+        const unsigned int law_components = scene.contact.law->n_components();
+        const unsigned int blocks =
+          scene.contact.condition == Condition::normal_gap && law_components == 1 ? 1 : 3;
+        const double operator_mb =
           InfluenceOperator::estimated_bytes(grid.cells_per_side(), blocks, use_fft) / 1048576.;
+        const double megabytes = operator_mb + fields_megabytes(law_components);
         const bool root = dealii::Utilities::MPI::this_mpi_process(context.communicator) == 0;
-        // Refused before it is built, alike on every rank: an allocation
-        // that fails halfway, or succeeds into swap, is no answer.
+        const std::string needs = std::to_string(grid.cells_per_side()) + " needs about " +
+                                  whole_megabytes(megabytes) + " MB per rank (the influence operator" +
+                                  (use_fft ? " " : " applied dense ") + whole_megabytes(operator_mb) +
+                                  " MB, the iteration's fields the rest)";
+        // Refused before anything of the grid's size is made, alike on every
+        // rank: an allocation that fails halfway, or succeeds into swap, is
+        // no answer.
         const double available = megabytes_available_per_rank(context.communicator);
         if (megabytes > available)
           throw entry_error(context.locate, "Body/Half-space/Grid cells per side",
-                            std::to_string(grid.cells_per_side()) + " needs about " +
-                              whole_megabytes(megabytes) + " MB per rank for the influence operator" +
-                              (use_fft ? "" : " applied dense") + ", more than the " +
-                              whole_megabytes(available) + " MB this run may still take; use a smaller grid" +
+                            needs + ", more than the " + whole_megabytes(available) +
+                              " MB this run may still take; use a smaller grid" +
                               (use_fft ? "" : " or Influence matrix application = fft"));
         if (root && megabytes > 256)
-          std::cout << "  half-space: building [B] on " << grid.cells_per_side() << " x "
-                    << grid.cells_per_side() << " cells, about " << whole_megabytes(megabytes)
-                    << " MB per rank" << std::endl;
+          std::cout << "  half-space: " << grid.cells_per_side() << " x " << grid.cells_per_side()
+                    << " cells, about " << whole_megabytes(megabytes) << " MB per rank (the operator "
+                    << whole_megabytes(operator_mb) << " MB)" << std::endl;
+        const ContactConstraint first = constraint_for(scene.loading.depth);
         try
           {
             op = std::make_unique<HalfSpaceOperator>(grid, scene.material.surface_pair(), first,
@@ -72,10 +77,7 @@ namespace dualcontact
         catch (const std::bad_alloc &)
           {
             throw entry_error(context.locate, "Body/Half-space/Grid cells per side",
-                              std::to_string(grid.cells_per_side()) + " needs about " +
-                                whole_megabytes(megabytes) +
-                                " MB per rank for the influence operator, and that much "
-                                "memory could not be had; use a smaller grid");
+                              needs + ", and that much memory could not be had; use a smaller grid");
           }
       }
 
@@ -113,7 +115,7 @@ namespace dualcontact
 
       RollingPath rolling_path() const override
       {
-        RollingPath path{grid.cell_size(), points, {}};
+        RollingPath path{grid.cell_size(), cell_centres(), {}};
         const unsigned int m = grid.cells_per_side();
         for (unsigned int j = 0; j < m; ++j)
           for (unsigned int i = 0; i < m; ++i)
@@ -151,8 +153,8 @@ namespace dualcontact
             slip = FrictionFields::in_global_frame(state.rolling_slip, c.direction, 1);
             vectors.push_back({"slip", {{&slip[0], &slip[1], &slip[2]}}});
           }
-        const std::string name = (label.empty() ? "surface" : "surface_" + label) + ".vtu";
-        write_surface_vtu(dir + "/" + name, grid, fields, vectors);
+        const std::string name = (label.empty() ? "surface" : "surface_" + label) + ".vti";
+        write_surface_vti(dir + "/" + name, grid, fields, vectors);
         return name;
       }
 
@@ -197,7 +199,6 @@ namespace dualcontact
       const dealii::TimerOutput         &timer;
       const SurfaceGrid                  grid;
       const bool                         use_fft;
-      std::vector<Point<2>>              points;
       std::unique_ptr<HalfSpaceOperator> op;
 
       /**
@@ -207,33 +208,32 @@ namespace dualcontact
        */
       Columns line_profile(const SurfaceState &state, const ContactConstraint &c, const bool across)
       {
-        const auto u      = op->displacement(state.traction);
-        auto       sample = [&](const Vector<double> &v, const double s) {
-          return across ? grid.sample(v, 0., s) : grid.sample(v, s, 0.);
-        };
         std::vector<double> s;
         for (unsigned int i = 0; i < grid.cells_per_side(); ++i)
           s.push_back(grid.centre(grid.index(i, 0))[0]);
-        std::vector<std::pair<std::string, Vector<double>>> fields{
-          {"pressure", op->pressure_field(state.normal_traction())}};
-        // u_x, u_y only where computed (not with the normal block alone).
-        for (unsigned int axis = 0; axis < 3; ++axis)
-          if (u[axis].size() > 0)
-            fields.emplace_back(std::string("u_") + "xyz"[axis], u[axis]);
-        fields.emplace_back("initial_gap", c.gap);
-        fields.emplace_back("deformed_gap", deformed_gap(state, c));
-        for (unsigned int j = 1; j < state.traction.n_components(); ++j)
-          fields.emplace_back("traction_t" + std::to_string(j), state.traction.component(j));
-        for (unsigned int j = 1; j < state.rolling_slip.n_components(); ++j)
-          fields.emplace_back("slip_t" + std::to_string(j), state.rolling_slip.component(j));
         Columns columns{{across ? "y" : "x", s}};
-        for (const auto &[name, values] : fields)
-          {
-            std::vector<double> column;
-            for (const double si : s)
-              column.push_back(sample(values, si));
-            columns.emplace_back(name, column);
-          }
+        // Each field sampled as soon as it is had: no copy of the grid's
+        // fields is held beside the solver's.
+        const auto add = [&](const std::string &name, const Vector<double> &values) {
+          std::vector<double> column;
+          for (const double si : s)
+            column.push_back(across ? grid.sample(values, 0., si) : grid.sample(values, si, 0.));
+          columns.emplace_back(name, column);
+        };
+        add("pressure", op->pressure_field(state.normal_traction()));
+        {
+          const auto u = op->displacement(state.traction);
+          // u_x, u_y only where computed (not with the normal block alone).
+          for (unsigned int axis = 0; axis < 3; ++axis)
+            if (u[axis].size() > 0)
+              add(std::string("u_") + "xyz"[axis], u[axis]);
+        }
+        add("initial_gap", c.gap);
+        add("deformed_gap", deformed_gap(state, c));
+        for (unsigned int j = 1; j < state.traction.n_components(); ++j)
+          add("traction_t" + std::to_string(j), state.traction.component(j));
+        for (unsigned int j = 1; j < state.rolling_slip.n_components(); ++j)
+          add("slip_t" + std::to_string(j), state.rolling_slip.component(j));
         return columns;
       }
 
@@ -249,7 +249,26 @@ namespace dualcontact
 
       ContactConstraint constraint_for(const double depth) const
       {
-        return make_contact_constraint(points, stamp, depth, scene.contact.condition);
+        return make_contact_constraint(cell_centres(), stamp, depth, scene.contact.condition);
+      }
+
+      /**
+       * What the run holds of the grid's size beside [B]: the iterate, the
+       * residual, the displacement, the gap and the scheme's vectors, about
+       * 28 values per cell and component (measured: benchmarks/halfspace_scale).
+       */
+      double fields_megabytes(const unsigned int components) const
+      {
+        return 28. * sizeof(double) * components * double(grid.n_cells()) / 1048576.;
+      }
+
+      /** The contact points, made when asked: not held through the solve. */
+      std::vector<Point<2>> cell_centres() const
+      {
+        std::vector<Point<2>> centres(grid.n_cells());
+        for (unsigned int k = 0; k < grid.n_cells(); ++k)
+          centres[k] = grid.centre(k);
+        return centres;
       }
     };
   } // namespace

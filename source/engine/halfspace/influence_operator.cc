@@ -6,71 +6,55 @@
 #include <fftw3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace dualcontact
 {
   /**
-   * Spectra of the kernel blocks on the padded 2M x 2M grid, and the work
-   * arrays and plans reused by every application.
+   * The padded 2M x 2M transforms, done in place on FFTW's layout for them:
+   * a real array of n rows of 2 (n/2 + 1) doubles (the last two of a row
+   * unused) that the forward transform turns into the n (n/2 + 1) complex
+   * spectrum. One such array serves every transform of an application, so
+   * [B] holds no separate input, output and spectrum copies of the grid.
    */
-  struct InfluenceOperator::FftData
+  struct InfluenceOperator::Transforms
   {
-    unsigned int n; ///< padded size 2M
-    unsigned int n_complex; ///< n * (n/2 + 1)
-    /**
-     * The forward transforms' input: the grid's values in its first M x M
-     * corner, zeros elsewhere that stay zero (r2c keeps its input), so no
-     * application clears 4 M^2 values.
-     */
-    double *padded_input = nullptr;
-    /** spectrum[a * nc + b]: block (a, b), a and b local component indices. */
-    std::vector<fftw_complex *> spectrum;
-    double                     *real_work = nullptr;
-    std::vector<fftw_complex *> traction_spectra;
-    fftw_complex               *sum_spectrum = nullptr;
-    fftw_plan                   forward{}, backward{};
+    unsigned int  n; ///< padded size 2M
+    unsigned int  n_complex; ///< n (n/2 + 1)
+    fftw_complex *buffer = nullptr;
+    fftw_plan     forward{}, backward{};
 
-    ~FftData()
+    unsigned int row_stride() const { return 2 * (n / 2 + 1); } ///< doubles per real row
+    double      *real(fftw_complex *a) const { return reinterpret_cast<double *>(a); }
+
+    ~Transforms()
     {
-      for (auto *s : spectrum)
-        fftw_free(s);
-      for (auto *s : traction_spectra)
-        fftw_free(s);
-      fftw_free(sum_spectrum);
-      fftw_free(real_work);
-      fftw_free(padded_input);
       if (forward)
         fftw_destroy_plan(forward);
       if (backward)
         fftw_destroy_plan(backward);
+      fftw_free(buffer);
     }
   };
 
   /**
-   * The normal block's circulant inverse: 1 / spectrum on the padded grid.
-   * The work arrays and plans are the convolution's when it has them (the
-   * two are never used at once), else its own (the dense path, small M).
+   * The kernel blocks' spectra. A block's kernel is even or odd in each
+   * offset direction, so its spectrum is purely real (even in both, or odd
+   * in both) or purely imaginary (odd in one): one double per frequency
+   * holds it, with the flag that says which.
    */
-  struct InfluenceOperator::InverseData
+  struct InfluenceOperator::FftData
   {
-    unsigned int        n, n_complex;
-    std::vector<double> reciprocal; ///< 1 / (n^2 C-hat), the scale folded in
-    double             *real_work = nullptr;
-    double             *input     = nullptr; ///< zero outside the grid's corner
-    fftw_complex       *spectrum  = nullptr;
-    fftw_plan           forward{}, backward{};
-    bool                owns = false;
+    std::vector<std::vector<double>> spectrum; ///< [a * nc + b]: block (a, b)
+    std::vector<bool>                imaginary; ///< whether block (a, b)'s spectrum is i times it
+    /** The traction components' spectra (three components only; one is transformed in the buffer). */
+    std::vector<fftw_complex *> traction_spectra;
 
-    ~InverseData()
+    ~FftData()
     {
-      if (!owns)
-        return;
-      fftw_free(real_work);
-      fftw_free(input);
-      fftw_free(spectrum);
-      fftw_destroy_plan(forward);
-      fftw_destroy_plan(backward);
+      for (auto *s : traction_spectra)
+        fftw_free(s);
     }
   };
 
@@ -125,10 +109,9 @@ namespace dualcontact
     if (!use_fft) // in doubles: (3 M^2)^2 entries overflow 64 bits for M beyond 2^15
       return std::size_t(std::min(double(sizeof(double)) * nc * nc * double(cells) * double(cells), 1e19));
     const std::size_t n = 2 * std::size_t(m), n_complex = n * (n / 2 + 1);
-    // nc^2 kernel spectra, nc traction spectra (none for one component),
-    // the sum spectrum, the real work and input arrays.
-    return sizeof(fftw_complex) * n_complex * (nc * nc + (nc > 1 ? nc : 0) + 1) +
-           2 * sizeof(double) * n * n;
+    // The transform buffer, nc traction spectra (none for one component),
+    // and nc^2 kernel spectra of one double per frequency.
+    return sizeof(fftw_complex) * n_complex * (1 + (nc > 1 ? nc : 0)) + sizeof(double) * n_complex * nc * nc;
   }
 
   namespace
@@ -156,121 +139,120 @@ namespace dualcontact
     }
   } // namespace
 
-  void InfluenceOperator::setup_fft(const FftPlanning planning, const unsigned int threads)
+  void InfluenceOperator::setup_transforms(const FftPlanning planning, const unsigned int threads) const
   {
-    fft              = std::make_unique<FftData>();
-    const unsigned m = grid.cells_per_side(), n = 2 * m, nc = n_components();
-    fft->n           = n;
-    fft->n_complex   = n * (n / 2 + 1);
-    fft->real_work   = checked(fftw_alloc_real(n * n));
-    fft->padded_input = checked(fftw_alloc_real(n * n));
-    std::fill(fft->padded_input, fft->padded_input + n * n, 0.);
-    fft->sum_spectrum = checked(fftw_alloc_complex(fft->n_complex));
-    // One component multiplies its spectrum in place: no array of its own.
-    for (unsigned int c = 0; nc > 1 && c < nc; ++c)
-      fft->traction_spectra.push_back(checked(fftw_alloc_complex(fft->n_complex)));
-
-    // Plans are made once, for these arrays. FFTW_ESTIMATE keeps the result
-    // independent of timing measurements (reproducible to the last bit);
-    // FFTW_MEASURE times candidate plans, so their rounding may differ.
-    // MEASURE overwrites the arrays it plans on: the zeros are set after.
+    transforms       = std::make_unique<Transforms>();
+    Transforms &t    = *transforms;
+    t.n              = 2 * grid.cells_per_side();
+    t.n_complex      = t.n * (t.n / 2 + 1);
+    t.buffer         = checked(fftw_alloc_complex(t.n_complex));
+    // Plans are made once, in place on the buffer. FFTW_ESTIMATE keeps the
+    // result independent of timing measurements (reproducible to the last
+    // bit); FFTW_MEASURE times candidate plans, so their rounding may
+    // differ. Every application fills the buffer afresh.
     const unsigned flags = planning == FftPlanning::measure ? FFTW_MEASURE : FFTW_ESTIMATE;
     use_fftw_threads(threads);
-    fft->forward  = checked(fftw_plan_dft_r2c_2d(n, n, fft->padded_input, fft->sum_spectrum, flags));
-    fft->backward = checked(fftw_plan_dft_c2r_2d(n, n, fft->sum_spectrum, fft->real_work, flags));
+    t.forward  = checked(fftw_plan_dft_r2c_2d(t.n, t.n, t.real(t.buffer), t.buffer, flags));
+    t.backward = checked(fftw_plan_dft_c2r_2d(t.n, t.n, t.buffer, t.real(t.buffer), flags));
     use_fftw_threads(1);
-    std::fill(fft->padded_input, fft->padded_input + n * n, 0.);
+  }
 
+  void InfluenceOperator::transform_grid(const double *values, fftw_complex *out) const // fftw_complex is double[2]
+  {
+    const Transforms  &t = *transforms;
+    const unsigned int m = grid.cells_per_side(), stride = t.row_stride();
+    double            *real = t.real(out);
+    std::fill(real, real + std::size_t(t.n) * stride, 0.);
+    for (unsigned int j = 0; j < m; ++j)
+      std::memcpy(real + std::size_t(j) * stride, values + std::size_t(j) * m, m * sizeof(double));
+    fftw_execute_dft_r2c(t.forward, real, out);
+  }
+
+  void InfluenceOperator::transform_back(double *values, const double scale) const
+  {
+    const Transforms  &t = *transforms;
+    const unsigned int m = grid.cells_per_side(), stride = t.row_stride();
+    double            *real = t.real(t.buffer);
+    fftw_execute_dft_c2r(t.backward, t.buffer, real);
+    for (unsigned int j = 0; j < m; ++j)
+      for (unsigned int i = 0; i < m; ++i)
+        values[std::size_t(j) * m + i] = scale * real[std::size_t(j) * stride + i];
+  }
+
+  std::vector<double> InfluenceOperator::kernel_spectrum(const unsigned int a, const unsigned int b,
+                                                         bool &imaginary) const
+  {
     // Kernel of block (a, b) at offset (di, dj), stored at the circular
     // position (di mod n, dj mod n). Row-major: index (row = dj, col = di).
-    const double h = grid.cell_size(), half = 0.5 * h;
+    const Transforms &t = *transforms;
+    const int         m = grid.cells_per_side(), n = t.n, stride = t.row_stride();
+    const double      h = grid.cell_size(), half = 0.5 * h;
+    double           *real = t.real(t.buffer);
+    std::fill(real, real + std::size_t(n) * stride, 0.);
+    for (int dj = -m + 1; dj < m; ++dj)
+      for (int di = -m + 1; di < m; ++di)
+        real[std::size_t((dj + n) % n) * stride + (di + n) % n] =
+          pair.rectangle_load(axis(a), axis(b), di * h, dj * h, half, half);
+    fftw_execute_dft_r2c(t.forward, real, t.buffer);
+    double largest_re = 0, largest_im = 0;
+    for (unsigned int q = 0; q < t.n_complex; ++q)
+      largest_re = std::max(largest_re, std::abs(t.buffer[q][0])),
+      largest_im = std::max(largest_im, std::abs(t.buffer[q][1]));
+    imaginary = largest_im > largest_re;
+    // The other part is rounding: the kernel's parity makes it vanish.
+    Assert(std::min(largest_re, largest_im) <= 1e-10 * std::max(largest_re, largest_im),
+           dealii::ExcMessage("a kernel block of [B] is neither even nor odd"));
+    std::vector<double> spectrum(t.n_complex);
+    for (unsigned int q = 0; q < t.n_complex; ++q)
+      spectrum[q] = t.buffer[q][imaginary ? 1 : 0];
+    return spectrum;
+  }
+
+  void InfluenceOperator::setup_fft(const FftPlanning planning, const unsigned int threads)
+  {
+    fft                 = std::make_unique<FftData>();
+    const unsigned nc   = n_components();
+    setup_transforms(planning, threads);
+    // One component transforms its traction in the buffer: no array of its own.
+    for (unsigned int c = 0; nc > 1 && c < nc; ++c)
+      fft->traction_spectra.push_back(checked(fftw_alloc_complex(transforms->n_complex)));
     for (unsigned int a = 0; a < nc; ++a)
       for (unsigned int b = 0; b < nc; ++b)
         {
-          std::fill(fft->real_work, fft->real_work + n * n, 0.);
-          for (int dj = -int(m) + 1; dj < int(m); ++dj)
-            for (int di = -int(m) + 1; di < int(m); ++di)
-              {
-                const unsigned int row = (dj + n) % n, col = (di + n) % n;
-                fft->real_work[row * n + col] =
-                  pair.rectangle_load(axis(a), axis(b), di * h, dj * h, half, half);
-              }
-          auto *s = checked(fftw_alloc_complex(fft->n_complex));
-          fftw_execute_dft_r2c(fft->forward, fft->real_work, s);
-          fft->spectrum.push_back(s);
+          bool imaginary = false;
+          fft->spectrum.push_back(kernel_spectrum(a, b, imaginary));
+          fft->imaginary.push_back(imaginary);
         }
-  }
-
-  void InfluenceOperator::setup_inverse() const
-  {
-    const unsigned int m = grid.cells_per_side();
-    inverse            = std::make_unique<InverseData>();
-    InverseData &d     = *inverse;
-    d.n                = 2 * m;
-    d.n_complex        = d.n * (d.n / 2 + 1);
-    const unsigned int n = d.n;
-    if (fft)
-      {
-        d.real_work = fft->real_work;
-        d.input     = fft->padded_input;
-        d.spectrum  = fft->sum_spectrum;
-        d.forward   = fft->forward;
-        d.backward  = fft->backward;
-      }
-    else
-      {
-        d.owns      = true;
-        d.real_work = checked(fftw_alloc_real(n * n));
-        d.input     = checked(fftw_alloc_real(n * n));
-        d.spectrum  = checked(fftw_alloc_complex(d.n_complex));
-        d.forward   = checked(fftw_plan_dft_r2c_2d(n, n, d.input, d.spectrum, FFTW_ESTIMATE));
-        std::fill(d.input, d.input + n * n, 0.);
-        d.backward  = checked(fftw_plan_dft_c2r_2d(n, n, d.spectrum, d.real_work, FFTW_ESTIMATE));
-      }
-    // The normal block's spectrum: the convolution's own when it has one
-    // (block z-z), else the kernel laid out as in setup_fft(). The
-    // kernel is even, so the spectrum is real; it is positive (a
-    // positive, decreasing kernel), the floor only guards rounding.
-    if (fft)
-      {
-        const unsigned int zz = (n_components() - 1) * (n_components() + 1);
-        std::memcpy(d.spectrum, fft->spectrum[zz], sizeof(fftw_complex) * d.n_complex);
-      }
-    else
-      {
-        const double h = grid.cell_size();
-        std::fill(d.real_work, d.real_work + n * n, 0.);
-        for (int dj = -int(m) + 1; dj < int(m); ++dj)
-          for (int di = -int(m) + 1; di < int(m); ++di)
-            d.real_work[((dj + n) % n) * n + (di + n) % n] =
-              pair.rectangle_load(2, 2, di * h, dj * h, 0.5 * h, 0.5 * h);
-        fftw_execute_dft_r2c(d.forward, d.real_work, d.spectrum);
-      }
-    double largest = 0;
-    for (unsigned int q = 0; q < d.n_complex; ++q)
-      largest = std::max(largest, d.spectrum[q][0]);
-    d.reciprocal.resize(d.n_complex);
-    for (unsigned int q = 0; q < d.n_complex; ++q)
-      d.reciprocal[q] = 1. / (double(n) * n * std::max(d.spectrum[q][0], 1e-12 * largest));
   }
 
   void InfluenceOperator::apply_normal_inverse(Vector<double> &t, const Vector<double> &u) const
   {
-    const unsigned int m = grid.cells_per_side(), cells = grid.n_cells();
-    AssertDimension(u.size(), cells);
-    if (!inverse)
-      setup_inverse();
-    const InverseData &d = *inverse;
-    const unsigned int n = d.n;
-    for (unsigned int j = 0; j < m; ++j)
-      std::memcpy(d.input + j * n, u.begin() + j * m, m * sizeof(double));
-    fftw_execute_dft_r2c(d.forward, d.input, d.spectrum);
+    AssertDimension(u.size(), grid.n_cells());
+    if (!transforms)
+      setup_transforms(FftPlanning::estimate, 1);
+    // The normal block's spectrum: the convolution's own when it has one
+    // (block z-z), else the kernel's, made once. The kernel is even, so the
+    // spectrum is real; it is positive (a positive, decreasing kernel), the
+    // floor only guards rounding.
+    if (!fft && normal_spectrum.empty())
+      {
+        const unsigned int z = n_components() - 1;
+        bool               imaginary;
+        normal_spectrum      = kernel_spectrum(z, z, imaginary);
+      }
+    const std::vector<double> &k = fft ? fft->spectrum[(n_components() - 1) * (n_components() + 1)] :
+                                         normal_spectrum;
+    if (normal_floor == 0)
+      normal_floor = 1e-12 * *std::max_element(k.begin(), k.end());
+    const Transforms &d = *transforms;
+    transform_grid(u.begin(), d.buffer);
     for (unsigned int q = 0; q < d.n_complex; ++q)
-      d.spectrum[q][0] *= d.reciprocal[q], d.spectrum[q][1] *= d.reciprocal[q];
-    fftw_execute_dft_c2r(d.backward, d.spectrum, d.real_work);
-    t.reinit(cells);
-    for (unsigned int j = 0; j < m; ++j)
-      std::memcpy(t.begin() + j * m, d.real_work + j * n, m * sizeof(double));
+      {
+        const double r = 1. / std::max(k[q], normal_floor);
+        d.buffer[q][0] *= r, d.buffer[q][1] *= r;
+      }
+    t.reinit(grid.n_cells());
+    transform_back(t.begin(), 1. / (double(d.n) * d.n));
   }
 
   void InfluenceOperator::vmult(Vector<double> &u, const Vector<double> &t) const
@@ -286,52 +268,48 @@ namespace dualcontact
 
   void InfluenceOperator::vmult_fft(Vector<double> &u, const Vector<double> &t) const
   {
-    const unsigned int m = grid.cells_per_side(), n = fft->n, nc = n_components();
-    const unsigned int cells = grid.n_cells();
+    const Transforms  &d = *transforms;
+    const unsigned int nc = n_components(), cells = grid.n_cells();
     const auto traction_spectrum = [&](const unsigned int b) {
-      return nc == 1 ? fft->sum_spectrum : fft->traction_spectra[b];
+      return nc == 1 ? d.buffer : fft->traction_spectra[b];
     };
-
     for (unsigned int b = 0; b < nc; ++b)
-      {
-        for (unsigned int j = 0; j < m; ++j)
-          std::memcpy(fft->padded_input + j * n, t.begin() + b * cells + j * m,
-                      m * sizeof(double));
-        fftw_execute_dft_r2c(fft->forward, fft->padded_input, traction_spectrum(b));
-      }
+      transform_grid(t.begin() + b * cells, traction_spectrum(b));
 
-    const double scale = 1. / (double(n) * n);
     for (unsigned int a = 0; a < nc; ++a)
       {
-        fftw_complex *sum = fft->sum_spectrum;
+        fftw_complex *sum = d.buffer;
         for (unsigned int b = 0; b < nc; ++b)
           {
-            const fftw_complex *k = fft->spectrum[a * nc + b];
-            const fftw_complex *s = traction_spectrum(b); // may be sum itself: read first
-            for (unsigned int q = 0; q < fft->n_complex; ++q)
+            const double       *k  = fft->spectrum[a * nc + b].data();
+            const fftw_complex *s  = traction_spectrum(b); // may be sum itself: read first
+            const bool          im = fft->imaginary[a * nc + b];
+            for (unsigned int q = 0; q < d.n_complex; ++q)
               {
-                const double re = k[q][0] * s[q][0] - k[q][1] * s[q][1];
-                const double im = k[q][0] * s[q][1] + k[q][1] * s[q][0];
+                // k s, or i k s for an imaginary spectrum
+                const double re = im ? -k[q] * s[q][1] : k[q] * s[q][0];
+                const double ii = im ? k[q] * s[q][0] : k[q] * s[q][1];
                 if (b == 0)
-                  sum[q][0] = re, sum[q][1] = im;
+                  sum[q][0] = re, sum[q][1] = ii;
                 else
-                  sum[q][0] += re, sum[q][1] += im;
+                  sum[q][0] += re, sum[q][1] += ii;
               }
           }
-        fftw_execute_dft_c2r(fft->backward, sum, fft->real_work);
-        for (unsigned int j = 0; j < m; ++j)
-          for (unsigned int i = 0; i < m; ++i)
-            u[a * cells + j * m + i] = scale * fft->real_work[j * n + i];
+        transform_back(u.begin() + a * cells, 1. / (double(d.n) * d.n));
       }
   }
 
   std::size_t InfluenceOperator::memory_consumption() const
   {
-    if (!fft)
-      return dense.memory_consumption();
-    const std::size_t complex_arrays = fft->spectrum.size() + fft->traction_spectra.size() + 1;
-    return complex_arrays * fft->n_complex * sizeof(fftw_complex) +
-           2 * std::size_t(fft->n) * fft->n * sizeof(double) +
-           (inverse ? inverse->reciprocal.size() * sizeof(double) : 0);
+    std::size_t bytes = dense.memory_consumption() + normal_spectrum.size() * sizeof(double);
+    if (transforms)
+      bytes += transforms->n_complex * sizeof(fftw_complex);
+    if (fft)
+      {
+        bytes += fft->traction_spectra.size() * transforms->n_complex * sizeof(fftw_complex);
+        for (const auto &s : fft->spectrum)
+          bytes += s.size() * sizeof(double);
+      }
+    return bytes;
   }
 } // namespace dualcontact

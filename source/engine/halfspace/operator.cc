@@ -5,6 +5,7 @@
 #include <deal.II/lac/solver_control.h>
 
 #include <chrono>
+#include <cmath>
 
 namespace dualcontact
 {
@@ -28,6 +29,22 @@ namespace dualcontact
   void HalfSpaceOperator::set_directions(const std::vector<Tensor<1, 3>> &d)
   {
     const unsigned int nc = matrix->n_components();
+    // The normal block alone, every frame the same (a frictionless scene's
+    // -e3): F^T B F is B itself, and no frame array is held.
+    uniform_sign = 0;
+    if (nc == 1 && n_field_components == 1 && !d.empty())
+      {
+        const double sign = contact_frame(d[0])[0][2];
+        bool         same = std::abs(sign) == 1;
+        for (unsigned int k = 1; same && k < d.size(); ++k)
+          same = contact_frame(d[k])[0][2] == sign;
+        if (same)
+          {
+            uniform_sign = sign;
+            frame_axis.clear();
+            return;
+          }
+      }
     frame_axis.assign(n_field_components * nc, Vector<double>(d.size()));
     for (unsigned int k = 0; k < d.size(); ++k)
       {
@@ -44,6 +61,11 @@ namespace dualcontact
     AssertThrow(t.n_components() <= n_field_components,
                 dealii::ExcMessage("more traction components than the operator was made for"));
     traction.reinit(nc * n);
+    if (uniform_sign != 0)
+      {
+        traction.add(uniform_sign, t.values());
+        return;
+      }
     for (unsigned int c = 0; c < nc; ++c)
       for (unsigned int j = 0; j < t.n_components(); ++j)
         {
@@ -57,10 +79,15 @@ namespace dualcontact
   {
     const auto         start = std::chrono::steady_clock::now();
     const unsigned int n = grid.n_cells(), nc = matrix->n_components();
-    to_traction(t);
-    matrix->vmult(response, traction);
     u.reinit(n, t.n_components());
-    for (unsigned int j = 0; j < t.n_components(); ++j)
+    if (uniform_sign != 0 && t.n_components() == 1)
+      matrix->vmult(u.values(), t.values()); // (s e3)^T B (s e3) = B
+    else
+      {
+        to_traction(t);
+        matrix->vmult(response, traction);
+      }
+    for (unsigned int j = 0; uniform_sign == 0 && j < t.n_components(); ++j)
       for (unsigned int c = 0; c < nc; ++c)
         {
           const Vector<double> &a = frame_axis[j * nc + c];
@@ -125,6 +152,11 @@ namespace dualcontact
     // (1 - nu) at every wavelength, and the coupling blocks, (1 - 2 nu)
     // smaller, are left out.
     t.reinit(u.n_points(), u.n_components());
+    if (u.n_components() == 1) // the normal block alone: no copies of the field
+      {
+        matrix->apply_normal_inverse(t.values(), u.values());
+        return true;
+      }
     Vector<double> block;
     for (unsigned int j = 0; j < u.n_components(); ++j)
       {
@@ -163,9 +195,15 @@ namespace dualcontact
   std::array<Vector<double>, 3> HalfSpaceOperator::displacement(const SurfaceField &t) const
   {
     const unsigned int n = grid.n_cells(), nc = matrix->n_components();
+    std::array<Vector<double>, 3> u;
+    if (uniform_sign != 0 && t.n_components() == 1)
+      {
+        matrix->vmult(u[2], t.values());
+        u[2] *= uniform_sign; // the traction s t along z
+        return u;
+      }
     to_traction(t);
     matrix->vmult(response, traction);
-    std::array<Vector<double>, 3> u;
     for (unsigned int c = 0; c < nc; ++c)
       {
         u[matrix->axis(c)].reinit(n);

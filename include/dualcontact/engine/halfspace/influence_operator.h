@@ -79,7 +79,7 @@ namespace dualcontact
      * spectrally close to B_zz^{-1} on any subset of the grid (the gap is
      * the zero-extension's missing energy, about log M; doc/theory.md
      * section 6). The preconditioner of the half-space conjugate gradients.
-     * Built on first use; its plans reuse the convolution's arrays.
+     * Built on first use; it shares the convolution's transform buffer.
      */
     void apply_normal_inverse(Vector<double> &t, const Vector<double> &u) const;
 
@@ -104,18 +104,27 @@ namespace dualcontact
                                        bool use_fft);
 
   private:
+    struct Transforms;
     struct FftData;
-    struct InverseData;
 
     const SurfaceGrid          grid;
     const SurfacePair          pair;
     std::vector<unsigned int>  components;
     dealii::FullMatrix<double> dense;
     std::unique_ptr<FftData>   fft;
-    mutable std::unique_ptr<InverseData> inverse;
+    /** The padded grid's buffer and plans; on the dense path made on first use of the inverse. */
+    mutable std::unique_ptr<Transforms> transforms;
+    mutable std::vector<double>         normal_spectrum; ///< the dense path's, for the inverse
+    mutable double                      normal_floor = 0;
 
     void setup_fft(FftPlanning planning, unsigned int threads);
-    void setup_inverse() const;
+    void setup_transforms(FftPlanning planning, unsigned int threads) const;
+    /** The padded grid holding @p values (M x M) in its corner, transformed into @p out in place. */
+    void transform_grid(const double *values, double (*out)[2]) const; // out: FFTW's fftw_complex array
+    /** The buffer's spectrum back to the grid: @p values = @p scale times the M x M corner. */
+    void transform_back(double *values, double scale) const;
+    /** Block (a, b)'s spectrum, its real or (@p imaginary) its imaginary part. */
+    std::vector<double> kernel_spectrum(unsigned int a, unsigned int b, bool &imaginary) const;
     void vmult_fft(Vector<double> &u, const Vector<double> &t) const;
   };
 } // namespace dualcontact

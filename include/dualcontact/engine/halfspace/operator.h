@@ -69,6 +69,8 @@ namespace dualcontact
      * gathered, on the large grids).
      */
     std::vector<Vector<double>> frame_axis;
+    /** +-1 where every frame is the same and only z takes part (frame_axis then empty), else 0. */
+    double                      uniform_sign = 0;
     Vector<double>              areas;
     mutable Vector<double>      traction, response;
 
