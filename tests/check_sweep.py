@@ -12,9 +12,11 @@
       with the creepage to the friction bound, the stick area shrinking,
       the first creepage within 5 % of Kalker's linear theory; one point
       solved alone gives the row's answer.
-  check_sweep.py same DIR_A DIR_B TOLERANCE
+  check_sweep.py same DIR_A DIR_B TOLERANCE [IGNORED,COLUMNS]
       the two runs' sweep.csv agree, every number to TOLERANCE relative
-      (of its column's largest value), as on 1 and 2 MPI ranks.
+      (of its column's largest value), as on 1 and 2 MPI ranks; columns
+      named in the last argument are not compared (the residual
+      max_penetration of two stamps that differ by rounding).
 """
 import os
 import re
@@ -124,11 +126,11 @@ def check_creep(directory, dc, scene):
     same_answer(r[p], summary, ("tangential_force_x", "total_force", "stick_area"), 1e-5, f"creepage {xi}")
 
 
-def check_same(a, b, tolerance):
+def check_same(a, b, tolerance, ignored=()):
     ra, rb = rows(a), rows(b)
     expect(len(ra) == len(rb), f"{len(ra)} and {len(rb)} rows")
     for key in ra[0]:
-        if key in ("iterations", "point"):
+        if key in ("iterations", "point") or key in ignored:
             continue
         scale = max(abs(row[key]) for row in ra if row[key] is not None) or 1.0
         worst = max(abs(x[key] - y[key]) for x, y in zip(ra, rb) if x[key] is not None)
@@ -141,6 +143,6 @@ if mode == "load":
 elif mode == "creep":
     check_creep(*sys.argv[2:5])
 else:
-    check_same(sys.argv[2], sys.argv[3], float(sys.argv[4]))
+    check_same(sys.argv[2], sys.argv[3], float(sys.argv[4]), sys.argv[5].split(",") if len(sys.argv) > 5 else ())
 print(f"{len(failures)} failed" if failures else "all checks passed")
 sys.exit(1 if failures else 0)
