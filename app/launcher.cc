@@ -15,9 +15,6 @@
  * MPI environment are the solver's. A glibc.malloc.hugetlb the user set
  * (0 turns huge pages off) is left as it is.
  *
- * Without mpirun it also spares Open MPI's singleton start its runtime
- * daemon (start_alone_when_alone()).
- *
  * `dualcontact --version` and `dualcontact --help` alone are answered here,
  * with the solver's own text (base/startup_text.h; the versions as the
  * build configured them, not from the libraries), in a millisecond instead of the
@@ -65,27 +62,6 @@ namespace
     setenv("GLIBC_TUNABLES", value.c_str(), 1);
   }
 
-  /** Whether an MPI launcher (mpirun, mpiexec, srun) started this process. */
-  bool under_launcher()
-  {
-    for (const char *name : {"OMPI_COMM_WORLD_SIZE", "PMI_RANK", "PMIX_RANK"})
-      if (std::getenv(name) != nullptr)
-        return true;
-    return false;
-  }
-
-  /**
-   * A run without mpirun is an MPI job of one process (a singleton), which
-   * Open MPI would start by launching its own runtime daemon, a few tenths
-   * of a second of every run; the solver spawns no processes, so it needs
-   * none. A setting the user made is left as it is.
-   */
-  void start_alone_when_alone()
-  {
-    if (!under_launcher())
-      setenv("OMPI_MCA_ess_singleton_isolated", "1", /*overwrite=*/0);
-  }
-
   /** Whether this process is a rank other than the first of an MPI job (Open MPI, MPICH). */
   bool later_rank()
   {
@@ -117,7 +93,6 @@ int main(int argc, char **argv)
   if (answered_here(argc, argv))
     return dualcontact::ExitCode::converged;
   ask_for_huge_pages();
-  start_alone_when_alone();
   const std::string solver = own_directory() + "/dualcontact-solver";
   execv(solver.c_str(), argv);
   std::fprintf(stderr, "dualcontact: internal error: cannot start %s: %s\n", solver.c_str(),
