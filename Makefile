@@ -6,7 +6,7 @@ JOBS  ?= 2
 # The studies import the Python package from the source tree.
 STUDY = PYTHONPATH=$(CURDIR)/python /usr/bin/python3
 
-.PHONY: all setup build run test docs benchmark-defaults benchmark benchmark-halfspace-scale benchmark-fem benchmark-step42 benchmark-rolling benchmark-newton verify paper-example figures pin-answers clean
+.PHONY: all setup build run test docs benchmark-defaults benchmark benchmark-halfspace-scale benchmark-rough-contact benchmark-fem benchmark-step42 benchmark-rolling benchmark-newton verify paper-example figures pin-answers clean
 
 all: run
 
@@ -41,6 +41,9 @@ benchmark: build
 
 benchmark-halfspace-scale: build
 	$(STUDY) benchmarks/halfspace_scale/run.py $(BUILD)
+
+benchmark-rough-contact: build
+	$(STUDY) benchmarks/rough_contact/run.py $(BUILD)
 
 benchmark-fem: build
 	$(STUDY) benchmarks/fem/run.py $(BUILD)

@@ -9,7 +9,8 @@ program it drives:
 - sweep() gives a row per value, its last the run's summary;
 - a refused scene raises RunError with the exit status 2 and the message,
   and check=False returns it instead;
-- read_table() gives numbers as floats and an empty cell as None.
+- read_table() gives numbers as floats and an empty cell as None;
+- scene_entries() reads a scene file's entries by their full names.
 """
 import os
 import shutil
@@ -55,5 +56,12 @@ table = os.path.join(work, "table.csv")
 with open(table, "w") as f:
     f.write("a,b,c\n1.5,,x\n")
 expect(dualcontact.read_table(table) == [{"a": 1.5, "b": None, "c": "x"}], "read_table(): floats, None, text")
+scene_file = os.path.join(work, "entries.prm")
+with open(scene_file, "w") as f:
+    f.write("# a comment\nsubsection Body\n  subsection Half-space\n    set Grid cells per side = 32 # M\n"
+            "  end\n  set Model = half-space\nend\nset Top = 1\n")
+expect(dualcontact.scene_entries(scene_file) ==
+       {"Body/Half-space/Grid cells per side": "32", "Body/Model": "half-space", "Top": "1"},
+       "scene_entries(): full names, values as written, comments dropped")
 print(f"{len(failures)} failed" if failures else "all checks passed")
 sys.exit(1 if failures else 0)

@@ -13,8 +13,8 @@ and sweep a load.
 The program is found as $DUALCONTACT, else next to this package when both
 were installed together (cmake --install), else on PATH.
 """
-from .results import Result, load_summary, read_table, warning_messages
+from .results import Result, load_summary, read_table, scene_entries, warning_messages
 from .runner import RunError, executable, run, sweep
 
-__all__ = ["Result", "RunError", "executable", "load_summary", "read_table", "run", "sweep",
-           "warning_messages"]
+__all__ = ["Result", "RunError", "executable", "load_summary", "read_table", "run", "scene_entries",
+           "sweep", "warning_messages"]

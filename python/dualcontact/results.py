@@ -43,6 +43,25 @@ def _value(text):
         return text
 
 
+def scene_entries(path):
+    """The entries a scene file sets, as {"Section/Entry": "value"} (the
+    values as written; subsections joined by '/', comments dropped)."""
+    entries, sections = {}, []
+    with open(path) as f:
+        for line in f:
+            words = line.split("#", 1)[0].strip().split(None, 1)
+            if not words:
+                continue
+            if words[0] == "subsection":
+                sections.append(words[1].strip())
+            elif words[0] == "end" and sections:
+                sections.pop()
+            elif words[0] == "set" and len(words) == 2:
+                name, _, value = words[1].partition("=")
+                entries["/".join(sections + [name.strip()])] = value.strip()
+    return entries
+
+
 def read_table(path):
     """A CSV the program wrote (history.csv, sweep.csv, profiles): a dict per
     row, numbers as floats, an empty cell as None."""

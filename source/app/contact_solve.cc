@@ -91,9 +91,9 @@ namespace dualcontact
     outcome.step = first_step();
     if (!resumed || resumed->stage == SolveStage::normal)
       {
-        if (scene.loading.mode == LoadingMode::force)
-          outcome.result = hold_force(resumed ? resumed->depth : scene.loading.depth,
-                                      resumed ? resumed->load_steps : 1, false);
+        if (scene.loading.mode != LoadingMode::depth)
+          outcome.result = hold_load(resumed ? resumed->depth : scene.loading.depth,
+                                     resumed ? resumed->load_steps : 1, false);
         else
           outcome.result = solve_at_depth(outcome.depth, resumed ? resumed->load_steps : 1).iteration;
       }
@@ -121,8 +121,8 @@ namespace dualcontact
         outcome.result.converged = true;
         return;
       }
-    if (loading.mode == LoadingMode::force)
-      outcome.result = hold_force(outcome.depth, outcome.load_steps + 1, false);
+    if (loading.mode != LoadingMode::depth)
+      outcome.result = hold_load(outcome.depth, outcome.load_steps + 1, false);
     else
       outcome.result = solve_at_depth(loading.depth, outcome.load_steps + 1).iteration;
   }
@@ -186,29 +186,70 @@ namespace dualcontact
                       r};
   }
 
-  IterationResult ContactSolve::hold_force(const double initial_depth, const unsigned int first_load_step,
-                                           const bool near_target)
+  double ContactSolve::mean_gap() const
   {
-    const auto &loading = scene.loading;
-    const auto  control = find_depth_for_force(
-      loading.force, loading.force_tolerance, first_load_step - 1 + loading.max_load_steps, initial_depth,
-      [this](const double d, const unsigned int step) { return solve_at_depth(d, step); },
-      first_load_step, near_target);
-    IterationResult result = control.last;
-    if (result.converged && !control.converged)
+    const Vector<double> &areas = engine.body().point_areas();
+    const SurfaceState   &state = form->state();
+    double                integral = 0, surface = 0;
+    for (unsigned int k = 0; k < areas.size(); ++k)
       {
-        result.converged   = false;
-        result.stop_reason = "load step cap: the force did not reach its target";
+        const double u = state.displacement.n_points() == areas.size() ? state.displacement(k, 0) : 0.;
+        integral += areas[k] * (constraint.gap[k] - u);
+        surface += areas[k];
       }
-    return result;
+    return integral / surface;
+  }
+
+  IterationResult ContactSolve::hold_load(const double initial_depth, const unsigned int first_load_step,
+                                          const bool near_target)
+  {
+    const auto &loading  = scene.loading;
+    const auto  finished = [](const ForceControlResult &control, const std::string &quantity) {
+      IterationResult result = control.last;
+      if (result.converged && !control.converged)
+        {
+          result.converged   = false;
+          result.stop_reason = "load step cap: the " + quantity + " did not reach its target";
+        }
+      return result;
+    };
+    const unsigned int last_step = first_load_step - 1 + loading.max_load_steps;
+    if (loading.mode == LoadingMode::force)
+      return finished(find_depth_for_force(
+                        loading.force, loading.force_tolerance, last_step, initial_depth,
+                        [this](const double d, const unsigned int step) { return solve_at_depth(d, step); },
+                        first_load_step, near_target),
+                      "force");
+    // Mean-gap control. The normal gap is the stamp's height less the depth,
+    // so the mean gap before contact is the current gap's mean plus the
+    // depth. The closure, that less the mean gap, grows from zero with the
+    // depth as the force does, and never faster than the depth: the same
+    // outer search finds it, from the closure itself as the depth. A mean
+    // gap beyond the one before contact is the stamp held clear of the surface.
+    double before = 0, surface = 0;
+    for (unsigned int k = 0; k < constraint.gap.size(); ++k)
+      before += engine.body().point_areas()[k] * constraint.gap[k], surface += engine.body().point_areas()[k];
+    before = before / surface + constraint_depth;
+    const double closure = before - loading.mean_gap;
+    if (closure <= 0)
+      return solve_at_depth(closure, first_load_step).iteration;
+    return finished(find_depth_for_force(
+                      closure, loading.force_tolerance, last_step, near_target ? initial_depth : closure,
+                      [this, before](const double d, const unsigned int step) {
+                        DepthSolve s = solve_at_depth(d, step);
+                        s.force      = before - mean_gap();
+                        return s;
+                      },
+                      first_load_step, near_target),
+                    "mean gap");
   }
 
   // Under force control the depth follows every tangential and rolling step:
   // unless nu = 0.5 the tangential traction moves the normal force.
   IterationResult ContactSolve::solve_stage_step()
   {
-    if (scene.loading.mode == LoadingMode::force)
-      return hold_force(outcome.depth, outcome.load_steps + 1, true);
+    if (scene.loading.mode != LoadingMode::depth)
+      return hold_load(outcome.depth, outcome.load_steps + 1, true);
     return solve_at_depth(outcome.depth, outcome.load_steps + 1).iteration;
   }
 

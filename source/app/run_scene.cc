@@ -271,7 +271,7 @@ namespace dualcontact
     const std::vector<std::string> lines = write_results(context, cl, output_complete);
 
     const IterationResult &result = solve.outcome.result;
-    if (current.loading.mode == LoadingMode::force)
+    if (current.loading.mode != LoadingMode::depth)
       out << "  depth found " << format_number(solve.outcome.depth) << " after "
           << solve.outcome.load_steps << " load steps\n";
     out << "  " << (result.converged ? "converged" : "NOT converged") << " after "

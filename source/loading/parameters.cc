@@ -11,7 +11,9 @@ namespace dualcontact
     prm.declare_entry("Mode", "depth", loading_mode_choices.pattern(),
                       "depth: prescribe the approach delta of the stamp; "
                       "force: prescribe the total normal force and find delta "
-                      "by an outer iteration.");
+                      "by an outer iteration; mean gap: prescribe the mean gap "
+                      "over the period of a periodic half-space, delta found "
+                      "likewise (doc/halfspace.md).");
     prm.declare_entry("Depth", "0.1627", Double(-Double::max_double_value),
                       "[L] delta: how far the stamp is pushed into the body "
                       "beyond first touch (Mode = depth; the start of the outer "
@@ -20,10 +22,16 @@ namespace dualcontact
     prm.declare_entry("Force", "0.25", Double(0),
                       "[S L^2] Total normal force on the stamp (Mode = force), "
                       "a positive magnitude.");
+    prm.declare_entry("Mean gap", "0.001", Double(0),
+                      "[L] The mean of the deformed gap over the period (Mode = "
+                      "mean gap, on Body/Half-space/Boundary = periodic), > 0: zero "
+                      "is full contact, reached at any load beyond its onset.");
     prm.declare_entry("Force tolerance", "1e-4", Double(0, 1),
-                      "[-] Relative tolerance on the total force (Mode = force).");
+                      "[-] Relative tolerance on the total force (Mode = force); "
+                      "with Mode = mean gap, on the closure, the mean gap before "
+                      "contact less the mean gap.");
     prm.declare_entry("Maximum load steps", "50", Integer(1, 10000),
-                      "[-] Cap on the outer iterations on delta (Mode = force).");
+                      "[-] Cap on the outer iterations on delta (Mode = force or mean gap).");
     for (const char *axis : {"x1", "x2"})
       prm.declare_entry(std::string("Tangential shift ") + axis, "0",
                         Double(-Double::max_double_value),
@@ -48,6 +56,7 @@ namespace dualcontact
     mode            = loading_mode_choices.parse(prm.get("Mode"));
     depth           = prm.get_double("Depth");
     force           = prm.get_double("Force");
+    mean_gap        = prm.get_double("Mean gap");
     force_tolerance = prm.get_double("Force tolerance");
     max_load_steps  = prm.get_integer("Maximum load steps");
     tangential_shift[0] = prm.get_double("Tangential shift x1");
@@ -58,8 +67,11 @@ namespace dualcontact
     prm.leave_subsection();
     require(mode != LoadingMode::force || force > 0, locate, "Loading/Force",
             "must be > 0 when Mode = force");
-    require(mode != LoadingMode::force || force_tolerance > 0, locate, "Loading/Force tolerance",
-            "must be > 0 when Mode = force");
+    require(mode == LoadingMode::depth || force_tolerance > 0, locate, "Loading/Force tolerance",
+            "must be > 0 when Mode = " + loading_mode_choices.name(mode));
+    require(mode != LoadingMode::mean_gap || mean_gap > 0, locate, "Loading/Mean gap",
+            "must be > 0 when Mode = mean gap (0 is full contact, which any load beyond its onset "
+            "gives: prescribe the force instead)");
     sweep.check(*this, locate);
   }
 } // namespace dualcontact

@@ -113,6 +113,29 @@ namespace dualcontact
       require(material.coupled, locate, "Material/Normal-tangential coupling",
               "must be full for a finite-element body: its coupling is its own");
     }
+
+    /**
+     * What a periodic half-space takes: the normal block of [B] alone (its
+     * tangential blocks are not built), so no friction and the normal-gap
+     * condition, whose directions are the grid's -e3.
+     */
+    void check_periodic(const SceneParameters &scene, const EntryLocator &locate)
+    {
+      const bool periodic = scene.body.engine == Engine::half_space && scene.body.half_space.periodic;
+      // Elsewhere the mean gap depends on how far the grid or S_c reaches.
+      require(periodic || scene.loading.mode != LoadingMode::mean_gap, locate, "Loading/Mode",
+              "mean gap needs a periodic half-space (Body/Model = half-space, Body/Half-space/Boundary "
+              "= periodic): elsewhere the mean gap depends on how far the surface reaches");
+      if (!periodic)
+        return;
+      require(scene.contact.law->n_components() == 1, locate, "Body/Half-space/Boundary",
+              "periodic takes frictionless contact only (the contact law '" + scene.contact.law_name +
+                "' needs the tangential blocks of [B], which the periodic half-space does not have); "
+                "use Contact/Law = frictionless or Boundary = free");
+      require(scene.contact.condition == Condition::normal_gap, locate, "Body/Half-space/Boundary",
+              "periodic takes Contact/Condition = normal gap only (the linearized condition's "
+              "directions need the tangential blocks of [B])");
+    }
   } // namespace
 
   void SceneParameters::parse(ParameterHandler &prm, const EntryLocator &locate)
@@ -130,5 +153,6 @@ namespace dualcontact
     check_friction(*this, locate);
     check_scheme(*this, locate);
     check_finite_body(*this, locate);
+    check_periodic(*this, locate);
   }
 } // namespace dualcontact

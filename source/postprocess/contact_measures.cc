@@ -24,6 +24,7 @@ namespace dualcontact
           {"contact_radius", "solution", "[L]", "the radius of a disc (half-width in 2d) of that area"},
           {"in_contact", "solution", "bool", "whether any point is in contact"},
           {"max_penetration", "solution", "[L]", "the largest violation of non-penetration at the end (0 when none)"},
+          {"mean_gap", "solution", "[L]", "the mean of the deformed gap over the candidate contact surface (over the period on a periodic half-space)"},
         };
       }
 
@@ -36,11 +37,13 @@ namespace dualcontact
         const double force = total_normal_force(state.traction, constraint, areas, symmetry);
         // Force and area from the nodal values; the pressure as a field.
         const Vector<double> pressure = context.engine.body().pressure_field(state.normal_traction());
-        double               max_pressure = 0, area = 0;
+        double               max_pressure = 0, area = 0, gap_integral = 0, surface = 0;
         double               penetration  = -std::numeric_limits<double>::infinity();
         for (unsigned int k = 0; k < state.traction.n_points(); ++k)
           {
             max_pressure = std::max(max_pressure, pressure[k]);
+            gap_integral += areas[k] * (constraint.gap[k] - state.displacement(k, 0));
+            surface += areas[k];
             if (state.sets.in_contact(k))
               {
                 area += symmetry * areas[k];
@@ -57,6 +60,7 @@ namespace dualcontact
         summary.add("contact_radius", radius);
         summary.add("in_contact", area > 0);
         summary.add("max_penetration", area > 0 ? penetration : 0.);
+        summary.add("mean_gap", surface > 0 ? gap_integral / surface : 0.);
 
         if (!context.outcome.failure.empty())
           return {};

@@ -43,7 +43,7 @@ namespace dualcontact
           {"law", "run", "text", "the contact law: frictionless, coulomb or tresca"},
           {"scheme", "run", "text", "the iteration scheme (Solver/Scheme)"},
           {"stamp", "run", "text", "Stamp/Shape"},
-          {"loading", "run", "text", "depth or force control"},
+          {"loading", "run", "text", "depth, force or mean gap control"},
           {"contact_points", "mesh", "count", "surface points the iteration works on (grid cells or S_c nodes)"},
           {"converged", "solver", "bool", "whether the stopping rule was met"},
           {"stop_reason", "solver", "text", "the stopping rule that ended the run, or what stopped it"},

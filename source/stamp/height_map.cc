@@ -1,4 +1,4 @@
-#include <dualcontact/stamp/stamp.h>
+#include <dualcontact/stamp/height_table.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,13 +14,6 @@ namespace dualcontact
   namespace
   {
     const std::string file_entry = "Stamp/Height map/File";
-
-    /** Heights on an nx x ny grid of cell centres, row by row (x fastest). */
-    struct HeightTable
-    {
-      unsigned int        nx = 0, ny = 0;
-      std::vector<double> values;
-    };
 
     InputError file_error(const std::string &file, const std::string &what)
     {
@@ -132,22 +125,15 @@ namespace dualcontact
       return table;
     }
 
-    /**
-     * The stamp's height read from a table of heights at the centres of
-     * equal cells that tile a rectangle Lx x Ly centred on the axis, row j
-     * at x2 = -Ly/2 + (j + 1/2) Ly/ny: the half-space grid's own layout, so
-     * a table made on that grid is taken as it is. Between centres the
-     * height is bilinear, beyond the outer ones constant; beyond the
-     * rectangle the stamp is out of reach. Heights count from the table's
-     * lowest value, the stamp's lowest point.
-     */
+    /** The stamp of make_height_table_stamp(). */
     class HeightMapStamp : public Stamp
     {
     public:
-      HeightMapStamp(const std::string &file, const double size_x, const double size_y)
-        : table(read_heights(file))
+      HeightMapStamp(HeightTable heights, const double size_x, const double size_y, std::string entry)
+        : table(std::move(heights))
         , size{size_x, size_y}
         , spacing{size_x / table.nx, size_y / table.ny}
+        , entry(std::move(entry))
       {
         const double lowest = *std::min_element(table.values.begin(), table.values.end());
         for (double &v : table.values)
@@ -187,12 +173,13 @@ namespace dualcontact
         return g;
       }
 
-      std::string defining_entry() const override { return file_entry; }
+      std::string defining_entry() const override { return entry; }
 
     private:
-      HeightTable  table;
-      const double size[2], spacing[2];
-      double       wall;
+      HeightTable       table;
+      const double      size[2], spacing[2];
+      const std::string entry;
+      double            wall;
 
       /** The lower centre's index along @p axis and the weight of the next, at coordinate @p x. */
       std::pair<unsigned int, double> cell_and_weight(const double x, const unsigned int axis) const
@@ -205,6 +192,12 @@ namespace dualcontact
     };
   } // namespace
 
+  std::unique_ptr<Stamp> make_height_table_stamp(HeightTable table, const double size_x, const double size_y,
+                                                 const std::string &defining_entry)
+  {
+    return std::make_unique<HeightMapStamp>(std::move(table), size_x, size_y, defining_entry);
+  }
+
   void register_height_map(StampRegistry &registry)
   {
     registry.add({"height map", "heights read from Height map/File (a measured or generated surface)",
@@ -215,7 +208,7 @@ namespace dualcontact
                     prm.leave_subsection();
                     if (!(x > 0) || !(y > 0))
                       throw InputError(std::string("Stamp/Height map/") + (x > 0 ? "Size y" : "Size x") + ": must be > 0");
-                    return std::make_unique<HeightMapStamp>(file, x, y);
+                    return make_height_table_stamp(read_heights(file), x, y, file_entry);
                   },
                   [](ParameterHandler &prm) {
                     prm.enter_subsection("Height map");

@@ -8,7 +8,8 @@
   X(flat_punch, arg)               \
   X(plane, arg)                    \
   X(expression, arg)               \
-  X(height_map, arg)
+  X(height_map, arg)               \
+  X(random_surface, arg)
 
 namespace dualcontact
 {

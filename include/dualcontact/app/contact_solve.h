@@ -101,12 +101,15 @@ namespace dualcontact
     /** One inner iteration at approach @p depth, counted as load step @p step. */
     DepthSolve solve_at_depth(double depth, unsigned int step);
     /**
-     * The depth whose force is Loading/Force, searched from @p initial_depth
-     * (@p near_target: the answer of a nearby problem), with load steps
-     * counted from @p first_load_step.
+     * The depth whose force is Loading/Force (or whose mean gap is
+     * Loading/Mean gap), searched from @p initial_depth (@p near_target: the
+     * answer of a nearby problem), with load steps counted from
+     * @p first_load_step.
      */
-    IterationResult hold_force(double initial_depth, unsigned int first_load_step, bool near_target);
-    /** One tangential or rolling step: at the depth so far, or the force's under force control. */
+    IterationResult hold_load(double initial_depth, unsigned int first_load_step, bool near_target);
+    /** The area mean of the deformed gap over the contact points, now. */
+    double mean_gap() const;
+    /** One tangential or rolling step: at the depth so far, or the load's under force control. */
     IterationResult solve_stage_step();
     /** The static tangential problem: the stamp moved sideways in steps. */
     void shift_tangentially(unsigned int first_step);

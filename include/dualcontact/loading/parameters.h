@@ -19,17 +19,19 @@ namespace dualcontact
   enum class LoadingMode
   {
     depth,
-    force
+    force,
+    mean_gap ///< the mean gap over a periodic half-space's period (an outer loop on delta)
   };
   inline const Choices<LoadingMode> loading_mode_choices{
-    {{"depth", LoadingMode::depth}, {"force", LoadingMode::force}}};
+    {{"depth", LoadingMode::depth}, {"force", LoadingMode::force}, {"mean gap", LoadingMode::mean_gap}}};
 
   struct LoadingParameters
   {
     LoadingMode  mode;
     double       depth; ///< delta: approach of the stamp [L]
     double       force; ///< total normal force, for mode = force [S L^2]
-    double       force_tolerance; ///< relative tolerance on the force
+    double       mean_gap; ///< for mode = mean_gap [L]
+    double       force_tolerance; ///< relative tolerance on the force (or the mean gap's closure)
     unsigned int max_load_steps; ///< outer iterations on delta
     double       tangential_shift[2]; ///< rigid tangential motion of the stamp after the normal load [L]
     unsigned int tangential_steps; ///< equal increments it is applied in

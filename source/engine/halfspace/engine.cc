@@ -46,7 +46,7 @@ namespace dualcontact
         const unsigned int blocks =
           scene.contact.condition == Condition::normal_gap && law_components == 1 ? 1 : 3;
         const double operator_mb =
-          InfluenceOperator::estimated_bytes(grid.cells_per_side(), blocks, use_fft) / 1048576.;
+          InfluenceOperator::estimated_bytes(grid.cells_per_side(), blocks, use_fft, periodic()) / 1048576.;
         const double megabytes = operator_mb + fields_megabytes(law_components);
         const bool root = dealii::Utilities::MPI::this_mpi_process(context.communicator) == 0;
         const std::string needs = std::to_string(grid.cells_per_side()) + " needs about " +
@@ -72,7 +72,7 @@ namespace dualcontact
             op = std::make_unique<HalfSpaceOperator>(grid, scene.material.surface_pair(), first,
                                                      scene.contact.law->n_components(), use_fft,
                                                      scene.body.half_space.fft_planning,
-                                                     scene.body.half_space.fft_threads);
+                                                     scene.body.half_space.fft_threads, periodic());
           }
         catch (const std::bad_alloc &)
           {
@@ -85,8 +85,8 @@ namespace dualcontact
       std::string describe() const override
       {
         std::ostringstream s;
-        s << "half-space, " << grid.cells_per_side() << " x " << grid.cells_per_side()
-          << " cells, [B] " << (use_fft ? "by FFT" : "dense");
+        s << (periodic() ? "periodic half-space, " : "half-space, ") << grid.cells_per_side() << " x "
+          << grid.cells_per_side() << " cells, [B] " << (use_fft ? "by FFT" : "dense");
         return s.str();
       }
       SurfaceOperator &body() override { return *op; }
@@ -160,6 +160,8 @@ namespace dualcontact
 
       std::pair<std::string, std::string> edge_warning(const ContactSets &sets) const override
       {
+        if (periodic()) // a period has no edge: the contact goes on across it
+          return {};
         const unsigned int m = grid.cells_per_side();
         unsigned int       on_edge = 0;
         for (unsigned int i = 0; i < m; ++i)
@@ -179,6 +181,7 @@ namespace dualcontact
       {
         summary.add("grid_cells_per_side", long(grid.cells_per_side()));
         summary.add("grid_side", grid.side());
+        summary.add("half_space_boundary", std::string(periodic() ? "periodic" : "free"));
         summary.add("influence_application", std::string(use_fft ? "fft" : "dense"));
         summary.add("cg_iterations", long(op->cg_iterations));
         summary.add("operator_memory_mb", op->influence().memory_consumption() / 1048576.);
@@ -200,6 +203,8 @@ namespace dualcontact
       const SurfaceGrid                  grid;
       const bool                         use_fft;
       std::unique_ptr<HalfSpaceOperator> op;
+
+      bool periodic() const { return scene.body.half_space.periodic; }
 
       /**
        * The fields sampled along the diameter x2 = 0 (or, @p across, along
@@ -278,6 +283,7 @@ namespace dualcontact
     return {
       {"grid_cells_per_side", "mesh", "count", "M, the half-space grid's cells per side"},
       {"grid_side", "mesh", "[L]", "the half-space grid's side length"},
+      {"half_space_boundary", "mesh", "text", "free (an unbounded half-space) or periodic (the grid one period)"},
       {"influence_application", "mesh", "text", "how [B] is applied: fft or dense"},
       {"cg_iterations", "solver", "count", "conjugate-gradient iterations of the half-space dual (inverse of [B])"},
       {"operator_setup_seconds", "timings", "[s]", "half-space: building [B]"},

@@ -2,6 +2,7 @@
 #include <dualcontact/engine/halfspace/influence_operator.h>
 
 #include <new>
+#include <stdexcept>
 
 #include <fftw3.h>
 
@@ -63,16 +64,22 @@ namespace dualcontact
                                        const InfluenceComponents which,
                                        const bool         use_fft,
                                        const FftPlanning  planning,
-                                       const unsigned int fft_threads)
+                                       const unsigned int fft_threads,
+                                       const bool         periodic)
     : grid(grid)
     , pair(pair)
+    , periodic(periodic)
   {
     if (which == InfluenceComponents::normal_only)
       components = {2};
     else
       components = {0, 1, 2};
+    if (periodic && which != InfluenceComponents::normal_only)
+      throw std::invalid_argument("the periodic half-space has the normal block of [B] only "
+                                  "(the scene check refuses friction on it)");
 
-    if (use_fft)
+    // The periodic block is defined by its spectrum: it is applied by FFT.
+    if (use_fft || periodic)
       setup_fft(planning, fft_threads);
     else
       dense = assemble_dense();
@@ -85,6 +92,13 @@ namespace dualcontact
                                         const unsigned int beta,
                                         const unsigned int source_cell) const
   {
+    if (periodic) // defined by its spectrum: a column of the operator (tests, small M)
+      {
+        Vector<double> unit(grid.n_cells()), column;
+        unit[source_cell] = 1;
+        vmult(column, unit);
+        return column[field_cell];
+      }
     const dealii::Tensor<1, 2> d = grid.centre(field_cell) - grid.centre(source_cell);
     const double   a = 0.5 * grid.cell_size();
     return pair.rectangle_load(alpha, beta, d[0], d[1], a, a);
@@ -103,12 +117,12 @@ namespace dualcontact
   }
 
   std::size_t InfluenceOperator::estimated_bytes(const unsigned int m, const unsigned int nc,
-                                                 const bool use_fft)
+                                                 const bool use_fft, const bool periodic)
   {
     const std::size_t cells = std::size_t(m) * m;
-    if (!use_fft) // in doubles: (3 M^2)^2 entries overflow 64 bits for M beyond 2^15
+    if (!use_fft && !periodic) // in doubles: (3 M^2)^2 entries overflow 64 bits for M beyond 2^15
       return std::size_t(std::min(double(sizeof(double)) * nc * nc * double(cells) * double(cells), 1e19));
-    const std::size_t n = 2 * std::size_t(m), n_complex = n * (n / 2 + 1);
+    const std::size_t n = (periodic ? 1 : 2) * std::size_t(m), n_complex = n * (n / 2 + 1);
     // The transform buffer, nc traction spectra (none for one component),
     // and nc^2 kernel spectra of one double per frequency.
     return sizeof(fftw_complex) * n_complex * (1 + (nc > 1 ? nc : 0)) + sizeof(double) * n_complex * nc * nc;
@@ -143,7 +157,7 @@ namespace dualcontact
   {
     transforms       = std::make_unique<Transforms>();
     Transforms &t    = *transforms;
-    t.n              = 2 * grid.cells_per_side();
+    t.n              = (periodic ? 1 : 2) * grid.cells_per_side(); // no padding on a period
     t.n_complex      = t.n * (t.n / 2 + 1);
     t.buffer         = checked(fftw_alloc_complex(t.n_complex));
     // Plans are made once, in place on the buffer. FFTW_ESTIMATE keeps the
@@ -208,11 +222,45 @@ namespace dualcontact
     return spectrum;
   }
 
+  std::vector<double> InfluenceOperator::periodic_spectrum()
+  {
+    // u_z = c / r under a unit point force (Boussinesq), c the body's plus
+    // an elastic stamp's; its 2D Fourier transform is 2 pi c / |q|. On a
+    // period L the grid's frequencies are q = 2 pi (k1, k2) / L, k up to
+    // M / 2 either way (FFTW's order: 0 ... n/2, then negative). The mean
+    // mode of 1/|q| is infinite (the approach of an infinite periodic body
+    // is not defined); it takes the compliance of the longest wavelength,
+    // 2 pi c / (2 pi / L) = c L, so that a uniform pressure has a finite,
+    // positive response and the depth a meaning (doc/theory.md section 12).
+    double c = HalfSpaceKernels::point_load(2, 2, 1., 0., pair.body_shear_modulus, pair.body_poisson_ratio);
+    if (pair.stamp_shear_modulus > 0)
+      c += HalfSpaceKernels::point_load(2, 2, 1., 0., pair.stamp_shear_modulus, pair.stamp_poisson_ratio);
+    const Transforms  &t = *transforms;
+    const unsigned int n = t.n, columns = n / 2 + 1;
+    const double       l = grid.side();
+    zero_mode            = c * l;
+    std::vector<double> spectrum(t.n_complex);
+    for (unsigned int j = 0; j < n; ++j)
+      for (unsigned int i = 0; i < columns; ++i)
+        {
+          const double k2 = j <= n / 2 ? double(j) : double(j) - n;
+          const double q  = 2 * M_PI / l * std::hypot(double(i), k2);
+          spectrum[std::size_t(j) * columns + i] = q > 0 ? 2 * M_PI * c / q : zero_mode;
+        }
+    return spectrum;
+  }
+
   void InfluenceOperator::setup_fft(const FftPlanning planning, const unsigned int threads)
   {
     fft                 = std::make_unique<FftData>();
     const unsigned nc   = n_components();
     setup_transforms(planning, threads);
+    if (periodic)
+      {
+        fft->spectrum.push_back(periodic_spectrum());
+        fft->imaginary.push_back(false);
+        return;
+      }
     // One component transforms its traction in the buffer: no array of its own.
     for (unsigned int c = 0; nc > 1 && c < nc; ++c)
       fft->traction_spectra.push_back(checked(fftw_alloc_complex(transforms->n_complex)));

@@ -12,14 +12,15 @@ namespace dualcontact
   HalfSpaceOperator::HalfSpaceOperator(const SurfaceGrid &grid, const SurfacePair &pair,
                                        const ContactConstraint &constraint,
                                        const unsigned int n_components, const bool use_fft,
-                                       const FftPlanning planning, const unsigned int fft_threads)
+                                       const FftPlanning planning, const unsigned int fft_threads,
+                                       const bool periodic)
     : grid(grid)
     , n_field_components(n_components)
     , matrix(std::make_unique<InfluenceOperator>(
         grid, pair,
         constraint.normal_only && n_components == 1 ? InfluenceComponents::normal_only :
                                                       InfluenceComponents::all,
-        use_fft, planning, fft_threads))
+        use_fft, planning, fft_threads, periodic))
     , areas(grid.n_cells())
   {
     areas = grid.cell_area();

@@ -11,6 +11,15 @@ namespace dualcontact
     prm.declare_entry("Grid cells per side", "16", dealii::Patterns::Integer(2, 4096),
                       "[-] Number M of square cells along each side; the "
                       "pressure is constant on each cell.");
+    prm.declare_entry("Boundary", "free", dealii::Patterns::Selection("free|periodic"),
+                      "free: the grid is a square on the surface of an unbounded "
+                      "half-space, no pressure beyond it (the stamp's contact must "
+                      "lie inside); periodic: the grid is one period of a surface "
+                      "that repeats in x1 and x2 (a rough or wavy surface), the "
+                      "pressure repeating with it. Periodic takes the normal "
+                      "problem only (no friction) and force control is its natural "
+                      "loading: the mean pressure is Force / side^2 "
+                      "(doc/halfspace.md).");
     prm.declare_entry("Influence matrix application", "automatic",
                       influence_application_choices.pattern(),
                       "How [B] is applied: dense stores the full matrix "
@@ -42,6 +51,7 @@ namespace dualcontact
       influence_application_choices.parse(prm.get("Influence matrix application"));
     fft_planning = prm.get("FFT planning") == "measure" ? FftPlanning::measure : FftPlanning::estimate;
     fft_threads  = prm.get_integer("FFT threads");
+    periodic     = prm.get("Boundary") == "periodic";
     prm.leave_subsection();
     require(grid_side > 0, locate, "Body/Half-space/Grid side length", "must be > 0");
   }

@@ -14,7 +14,7 @@ using namespace dualcontact;
 
 int main()
 {
-  CHECK(stamp_registry().selection() == "sphere|paraboloid|flat punch|plane|expression|height map");
+  CHECK(stamp_registry().selection() == "sphere|paraboloid|flat punch|plane|expression|height map|random surface");
   CHECK(scheme_registry().selection() == "first order|accelerated|conjugate gradient|preconditioned conjugate gradient|anderson|active set|semismooth newton");
   CHECK(contact_law_registry().selection() == "frictionless|coulomb|tresca");
   CHECK(body_shape_registry().selection() == "block|cylinder|hemisphere|gmsh");

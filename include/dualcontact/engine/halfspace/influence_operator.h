@@ -10,6 +10,10 @@
  * applied as a discrete convolution: zero-padded to 2M x 2M, which makes the
  * circular convolution of the FFT the exact linear one (no wrap-around).
  * Storage is O(M^2); the dense path is the test reference for small M.
+ *
+ * On a periodic half-space (the grid one period of a surface that repeats in
+ * x1 and x2) the normal block is the spectral one instead, u(q) = C p(q) / |q|
+ * on the grid's own frequencies, no padding: doc/theory.md section 12.
  */
 
 #include <dualcontact/engine/halfspace/surface_grid.h>
@@ -55,7 +59,7 @@ namespace dualcontact
      */
     InfluenceOperator(const SurfaceGrid &grid, const SurfacePair &pair, InfluenceComponents components,
                       bool use_fft, FftPlanning planning = FftPlanning::estimate,
-                      unsigned int fft_threads = 1);
+                      unsigned int fft_threads = 1, bool periodic = false);
     ~InfluenceOperator();
 
     /** 1 (z only) or 3 (x, y, z). */
@@ -63,6 +67,16 @@ namespace dualcontact
 
     /** The axis (0, 1, 2) of local component @p c. */
     unsigned int axis(unsigned int c) const { return components[c]; }
+
+    /**
+     * @brief The periodic operator's response to a uniform pressure: the
+     * mean displacement is that much times the mean pressure (the spring
+     * of the longest wavelength, L C / (2 pi), that gives the approach a
+     * meaning; doc/theory.md section 12). 0 on a free half-space.
+     */
+    double mean_compliance() const { return zero_mode; }
+
+    bool is_periodic() const { return periodic; }
 
     /**
      * @brief u = B t. Vectors hold n_components() blocks of n_cells values:
@@ -101,7 +115,7 @@ namespace dualcontact
      * is told before it waits, and refused clearly if it cannot have it.
      */
     static std::size_t estimated_bytes(unsigned int cells_per_side, unsigned int n_components,
-                                       bool use_fft);
+                                       bool use_fft, bool periodic = false);
 
   private:
     struct Transforms;
@@ -110,6 +124,8 @@ namespace dualcontact
     const SurfaceGrid          grid;
     const SurfacePair          pair;
     std::vector<unsigned int>  components;
+    const bool                 periodic;
+    double                     zero_mode = 0; ///< mean_compliance()
     dealii::FullMatrix<double> dense;
     std::unique_ptr<FftData>   fft;
     /** The padded grid's buffer and plans; on the dense path made on first use of the inverse. */
@@ -125,6 +141,8 @@ namespace dualcontact
     void transform_back(double *values, double scale) const;
     /** Block (a, b)'s spectrum, its real or (@p imaginary) its imaginary part. */
     std::vector<double> kernel_spectrum(unsigned int a, unsigned int b, bool &imaginary) const;
+    /** The periodic normal block's spectrum C / |q|, the mean mode mean_compliance(). */
+    std::vector<double> periodic_spectrum();
     void vmult_fft(Vector<double> &u, const Vector<double> &t) const;
   };
 } // namespace dualcontact

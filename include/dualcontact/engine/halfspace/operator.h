@@ -27,7 +27,8 @@ namespace dualcontact
      */
     HalfSpaceOperator(const SurfaceGrid &grid, const SurfacePair &pair,
                       const ContactConstraint &constraint, unsigned int n_components, bool use_fft,
-                      FftPlanning planning = FftPlanning::estimate, unsigned int fft_threads = 1);
+                      FftPlanning planning = FftPlanning::estimate, unsigned int fft_threads = 1,
+                      bool periodic = false);
 
     unsigned int n_points() const override { return grid.n_cells(); }
     unsigned int max_components() const override { return n_field_components; }

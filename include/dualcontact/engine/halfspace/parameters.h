@@ -32,11 +32,13 @@ namespace dualcontact
     InfluenceApplication influence_application;
     FftPlanning          fft_planning;
     unsigned int         fft_threads; ///< FFTW threads per transform
+    /** Boundary = periodic: the grid is one period of a surface repeating in x1 and x2. */
+    bool                 periodic = false;
 
-    /** @brief Whether [B] is applied by FFT on this grid. */
+    /** @brief Whether [B] is applied by FFT on this grid (always on a periodic one). */
     bool use_fft() const
     {
-      return influence_application == InfluenceApplication::fft ||
+      return periodic || influence_application == InfluenceApplication::fft ||
              (influence_application == InfluenceApplication::automatic && grid_cells > 8);
     }
 
