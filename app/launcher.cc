@@ -15,6 +15,14 @@
  * MPI environment are the solver's. A glibc.malloc.hugetlb the user set
  * (0 turns huge pages off) is left as it is.
  *
+ * A run that no MPI launcher started (one process) asks Open MPI for its
+ * ob1 point-to-point layer, the one it uses within a node, unless
+ * OMPI_MCA_pml is set: left to choose, Open MPI opens its other layers too
+ * at every start, and their network libraries (libfabric, UCX) probe for
+ * hardware a single process never uses; that was 0.2 s of a 0.8 s start.
+ * Under mpirun the choice stays Open MPI's (a cluster's network may want
+ * another layer).
+ *
  * `dualcontact --version` and `dualcontact --help` alone are answered here,
  * with the solver's own text (base/startup_text.h; the versions as the
  * build configured them, not from the libraries), in a millisecond instead of the
@@ -62,6 +70,22 @@ namespace
     setenv("GLIBC_TUNABLES", value.c_str(), 1);
   }
 
+  /** Whether an MPI launcher (Open MPI's, or a PMI one) started this process. */
+  bool started_by_mpi_launcher()
+  {
+    for (const char *name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
+      if (std::getenv(name) != nullptr)
+        return true;
+    return false;
+  }
+
+  /** A single process: Open MPI's shared-memory point-to-point layer, unless the user chose one. */
+  void prefer_local_transport()
+  {
+    if (!started_by_mpi_launcher())
+      setenv("OMPI_MCA_pml", "ob1", 0);
+  }
+
   /** Whether this process is a rank other than the first of an MPI job (Open MPI, MPICH). */
   bool later_rank()
   {
@@ -93,6 +117,7 @@ int main(int argc, char **argv)
   if (answered_here(argc, argv))
     return dualcontact::ExitCode::converged;
   ask_for_huge_pages();
+  prefer_local_transport();
   const std::string solver = own_directory() + "/dualcontact-solver";
   execv(solver.c_str(), argv);
   std::fprintf(stderr, "dualcontact: internal error: cannot start %s: %s\n", solver.c_str(),

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Checks of what a run records (tests/cli/run_record.prm, grid_edge_warning.prm).
 
-  check_summary_fields.py DIR [keys=a,b] [no-warnings] [warning=TEXT] [warning-code=CODE]
+  check_summary_fields.py DIR [keys=a,b] [lacks=a,b] [no-warnings] [warning=TEXT] [warning-code=CODE]
       [log-starts=TEXT] [profile-has=a,b] [profile-lacks=a,b]
       [vtu-has=a,b] [vtu-lacks=a,b]
 """
@@ -17,6 +17,8 @@ for arg in sys.argv[2:]:
     items = [v for v in value.split(",") if v]
     if what == "keys":
         bad += [f"summary lacks {k}" for k in items if not summary.get(k)]
+    elif what == "lacks":
+        bad += [f"summary has {k}" for k in items if k in summary]
     elif what == "no-warnings":
         if summary.get("warnings") != []:
             bad.append(f"warnings {summary.get('warnings')!r}, expected []")

@@ -12,6 +12,12 @@
       with the creepage to the friction bound, the stick area shrinking,
       the first creepage within 5 % of Kalker's linear theory; one point
       solved alone gives the row's answer.
+  check_sweep.py rough DIR DC SCENE
+      a force sweep on a periodic rough surface: a row per force, each
+      reached, the contact area rising and the mean gap falling with the
+      load; sweep.svg draws the contact area over the mean pressure through
+      every point; the last point solved alone (no sweep) gives the row's
+      contact area and mean gap.
   check_sweep.py same DIR_A DIR_B TOLERANCE [IGNORED,COLUMNS]
       the two runs' sweep.csv agree, every number to TOLERANCE relative
       (of its column's largest value), as on 1 and 2 MPI ranks; columns
@@ -126,6 +132,24 @@ def check_creep(directory, dc, scene):
     same_answer(r[p], summary, ("tangential_force_x", "total_force", "stick_area"), 1e-5, f"creepage {xi}")
 
 
+def check_rough(directory, dc, scene):
+    table, forces = rows(directory), [float(v) for v in values_of(scene)]
+    expect(len(table) == len(forces), f"a row per force ({len(table)} of {len(forces)})")
+    reached = all(abs(r["total_force"] - f) <= 1e-6 * f for r, f in zip(table, forces))
+    expect(reached, "each force reached")
+    areas, gaps = [r["contact_area"] for r in table], [r["mean_gap"] for r in table]
+    expect(all(b > a for a, b in zip(areas, areas[1:])), f"the contact area rises with the load: {areas}")
+    expect(all(b < a for a, b in zip(gaps, gaps[1:])), f"the mean gap falls with the load: {gaps}")
+    svg = ElementTree.parse(os.path.join(directory, "sweep.svg")).getroot()
+    text = " ".join(t.text or "" for t in svg.iter("{http://www.w3.org/2000/svg}text"))
+    lines = svg.findall(".//{http://www.w3.org/2000/svg}polyline")
+    expect("contact area / L^2" in text and "mean pressure" in text, "sweep.svg: contact area over mean pressure")
+    expect(len(lines) == 1 and len(lines[0].get("points").split()) == len(table),
+           "sweep.svg draws the curve through every point")
+    summary = alone(dc, scene, directory + "_alone_last", {"Loading/Force": repr(forces[-1])})
+    same_answer(table[-1], summary, ("contact_area", "mean_gap"), 1e-6, "the last force")
+
+
 def check_same(a, b, tolerance, ignored=()):
     ra, rb = rows(a), rows(b)
     expect(len(ra) == len(rb), f"{len(ra)} and {len(rb)} rows")
@@ -142,6 +166,8 @@ if mode == "load":
     check_load(*sys.argv[2:5])
 elif mode == "creep":
     check_creep(*sys.argv[2:5])
+elif mode == "rough":
+    check_rough(*sys.argv[2:5])
 else:
     check_same(sys.argv[2], sys.argv[3], float(sys.argv[4]), sys.argv[5].split(",") if len(sys.argv) > 5 else ())
 print(f"{len(failures)} failed" if failures else "all checks passed")

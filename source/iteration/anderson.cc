@@ -32,6 +32,7 @@ namespace dualcontact
       {
         SchemeTraits t;
         t.handles_unsymmetric = true;
+        t.values_per_point    = 52; // its history of iterates and residuals
         return t;
       }
 

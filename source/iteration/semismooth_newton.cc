@@ -30,6 +30,7 @@ namespace dualcontact
         t.uses_step = false;
         t.handles_unsymmetric = true;
         t.handles_dual = false;
+        t.values_per_point = 165; // GMRES's Krylov basis of 60 and its work vectors
         return t;
       }
 

@@ -28,7 +28,8 @@ namespace dualcontact
         std::vector<std::string> lines;
         const double             E_star = context.scene.material.contact_modulus();
         const double punch = context.stamp.closed_form_force(context.outcome.depth, E_star);
-        if (punch >= 0)
+        const auto  &body   = context.scene.body; // a period is no unbounded body: no punch formula
+        if (punch >= 0 && !(body.engine == Engine::half_space && body.half_space.periodic))
           summary.add("closed_form_total_force", punch);
         const auto hertz = hertz_reference(context);
         if (!hertz)

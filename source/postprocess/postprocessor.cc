@@ -46,8 +46,10 @@ namespace dualcontact
   std::optional<ClosedForms::Hertz> hertz_reference(const RunContext &context)
   {
     // In plane strain the "area" is a length and Hertz's point contact does
-    // not apply.
-    if (context.engine.plane_strain())
+    // not apply; nor does it to a period, whose depth is another one and
+    // whose neighbours press too.
+    const auto &body = context.scene.body;
+    if (context.engine.plane_strain() || (body.engine == Engine::half_space && body.half_space.periodic))
       return {};
     double curvature = 0;
     for (const double radius : {context.stamp.hertz_radius(), context.engine.contact_surface_radius()})

@@ -29,14 +29,39 @@ namespace dualcontact
     }
 
     /**
+     * A force sweep on a period (a rough surface's study): the share of the
+     * period in contact over the mean pressure; its depth has no meaning
+     * of its own.
+     */
+    LinePlot contact_area_plot(const SceneParameters &scene, const std::vector<SweepPoint> &points)
+    {
+      const double period = std::pow(scene.body.half_space.grid_side, 2);
+      LinePlot     plot;
+      plot.title   = "real contact area and load";
+      plot.x_label = "mean pressure F / L^2 [S]";
+      plot.y_label = "contact area / L^2 [-]";
+      PlotSeries curve{"dualcontact", column(points, "total_force"), column(points, "contact_area")};
+      for (double &x : curve.x)
+        x /= period;
+      for (double &y : curve.y)
+        y /= period;
+      plot.series.push_back(curve);
+      return plot;
+    }
+
+    /**
      * The curve a sweep draws: force over depth for a load sweep (with
-     * Hertz's where the scene has it), the creep force ratio over the
-     * creepage for a creep curve.
+     * Hertz's where the scene has it; on a period, the contact area over
+     * the mean pressure), the creep force ratio over the creepage for a
+     * creep curve.
      */
     LinePlot plot_of(const SceneParameters &scene, const std::vector<SweepPoint> &points)
     {
       const SweepParameters &sweep = scene.loading.sweep;
       LinePlot plot;
+      const bool periodic = scene.body.engine == Engine::half_space && scene.body.half_space.periodic;
+      if (sweep.quantity == SweepQuantity::force && periodic)
+        return contact_area_plot(scene, points);
       if (sweep.quantity == SweepQuantity::depth || sweep.quantity == SweepQuantity::force)
         {
           plot.title   = "load and approach";
@@ -87,7 +112,7 @@ namespace dualcontact
           {"sweep_values", "sweep", "count", "the values Loading/Sweep/Values lists"},
           {"sweep_points_solved", "sweep", "count", "the points solved (all, unless one did not converge); the other sections hold the last"},
           {"sweep_table", "sweep", "text", "the table of the points, a row each: sweep.csv"},
-          {"sweep_plot", "sweep", "text", "their curve, force over depth or creep force over creepage: sweep.svg"},
+          {"sweep_plot", "sweep", "text", "their curve, force over depth (on a period: contact area over mean pressure) or creep force over creepage: sweep.svg"},
         };
       }
 

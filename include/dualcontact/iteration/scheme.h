@@ -58,6 +58,13 @@ namespace dualcontact
      * is used.
      */
     bool starts_from_contact_set = false;
+    /**
+     * Values held per contact point and traction component while it runs,
+     * the formulation's fields, the scheme's vectors and a half-space's
+     * profiles included: what a large grid's memory estimate counts
+     * (measured on the half-space, benchmarks/halfspace_scale/README.md).
+     */
+    double values_per_point = 28;
   };
 
   class Scheme;

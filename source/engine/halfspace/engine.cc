@@ -1,5 +1,6 @@
 #include <dualcontact/engine/engine.h>
 #include <dualcontact/engine/halfspace/operator.h>
+#include <dualcontact/iteration/scheme.h>
 #include <dualcontact/output/files.h>
 #include <dualcontact/output/friction_fields.h>
 #include <dualcontact/output/surface_vti.h>
@@ -259,12 +260,13 @@ namespace dualcontact
 
       /**
        * What the run holds of the grid's size beside [B]: the iterate, the
-       * residual, the displacement, the gap and the scheme's vectors, about
-       * 28 values per cell and component (measured: benchmarks/halfspace_scale).
+       * residual, the displacement, the gap and the scheme's vectors, as
+       * many values per cell and component as the scheme says it holds.
        */
       double fields_megabytes(const unsigned int components) const
       {
-        return 28. * sizeof(double) * components * double(grid.n_cells()) / 1048576.;
+        const double values = scheme_registry().traits(scene.solver.scheme).values_per_point;
+        return values * sizeof(double) * components * double(grid.n_cells()) / 1048576.;
       }
 
       /** The contact points, made when asked: not held through the solve. */
