@@ -24,7 +24,7 @@ namespace dualcontact
           {"contact_radius", "solution", "[L]", "the radius of a disc (half-width in 2d) of that area"},
           {"in_contact", "solution", "bool", "whether any point is in contact"},
           {"max_penetration", "solution", "[L]", "the largest violation of non-penetration at the end (0 when none)"},
-          {"mean_gap", "solution", "[L]", "the mean of the deformed gap over the candidate contact surface (over the period on a periodic half-space)"},
+          {"mean_gap", "solution", "[L]", "on a periodic half-space: the mean of the deformed gap over the period"},
         };
       }
 
@@ -60,7 +60,12 @@ namespace dualcontact
         summary.add("contact_radius", radius);
         summary.add("in_contact", area > 0);
         summary.add("max_penetration", area > 0 ? penetration : 0.);
-        summary.add("mean_gap", surface > 0 ? gap_integral / surface : 0.);
+        // Only a period's mean gap is a measure of the surfaces' separation:
+        // elsewhere the mean depends on how far the grid or S_c reaches, and
+        // a stamp that rises out of reach (a flat punch's wall) dominates it.
+        const auto &body = context.scene.body;
+        if (body.engine == Engine::half_space && body.half_space.periodic)
+          summary.add("mean_gap", surface > 0 ? gap_integral / surface : 0.);
 
         if (!context.outcome.failure.empty())
           return {};
